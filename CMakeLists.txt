@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(offtrack VERSION 0.1.0 DESCRIPTION "Vehicle offtracking and swept-path turning templates"
+        LANGUAGES CXX)
+
+set(OFFTRACK_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+option(OFFTRACK_WERROR "Treat warnings as errors" OFF)
+option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
+option(OFFTRACK_BUILD_BENCH "Build the benchmarks" ${OFFTRACK_IS_TOP_LEVEL})
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# ---- dependencies: Debian packages only --------------------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-svg cairo-png)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+pkg_check_modules(DXFLIB IMPORTED_TARGET dxflib)
+
+# Warnings are applied privately to our own targets only.
+add_library(offtrack_warnings INTERFACE)
+target_compile_options(offtrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                   $<$<BOOL:${OFFTRACK_WERROR}>:-Werror>)
+
+# Where the data files live (used by the CLI for defaults and by tests).
+set(OFFTRACK_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(src/geom)
+add_subdirectory(src/io)
+add_subdirectory(src/render)
+add_subdirectory(src/cli)
+
+if(OFFTRACK_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+if(OFFTRACK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# Benchmarks print figures; they are never tests and never fail on time.
+file(GLOB OFFTRACK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${OFFTRACK_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE offtrack::geom offtrack::io fmt::fmt offtrack_warnings)
+  if(TARGET offtrack::render)
+    target_link_libraries(${name} PRIVATE offtrack::render)
+  endif()
+  target_compile_definitions(${name} PRIVATE OFFTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

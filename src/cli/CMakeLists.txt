@@ -1,0 +1,14 @@
+# The `offtrack` command: thin, one file per subcommand.
+file(GLOB OFFTRACK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT OFFTRACK_CLI_SOURCES)
+  return()
+endif()
+add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
+target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io CLI11::CLI11 fmt::fmt
+                                       offtrack_warnings)
+if(TARGET offtrack::render)
+  target_link_libraries(offtrack PRIVATE offtrack::render)
+  target_compile_definitions(offtrack PRIVATE OFFTRACK_HAVE_RENDER=1)
+endif()
+target_compile_definitions(offtrack PRIVATE OFFTRACK_VERSION="${PROJECT_VERSION}"
+                                            OFFTRACK_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,61 @@
+// Adaptive Dormand–Prince integration of the heading equations. See adaptive.hpp.
+#include "geom/adaptive.hpp"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+
+#include "geom/kinematics.hpp"
+
+namespace offtrack::geom::detail {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+
+double heading_tolerance_for(const Vehicle& vehicle, double tolerance) {
+  double reach = 0.0;
+  for (const Unit& u : vehicle.units) reach += u.wheelbase + std::abs(u.hitch);
+  // A further factor 1/10: the step controller bounds the local error, and a few steps' errors
+  // add up before the tractrix contracts them.
+  return 0.1 * tolerance / reach;
+}
+
+std::vector<double> integrate_segment(const Vehicle& vehicle, const Path& path,
+                                      std::size_t segment, std::vector<double> theta,
+                                      double heading_tolerance, PiecewiseModel& model) {
+  const std::size_t n = vehicle.size();
+  const double s0 = path.segment_start(segment);
+  const double s1 = path.segment_start(segment + 1);
+  std::vector<double> w(n);
+  auto rhs = [&](const State& x, State& dxds, double s) {
+    dxds.resize(n);
+    unit_rates(vehicle, path.at(s, segment), x, dxds, w);
+  };
+
+  double shortest = vehicle.units.front().wheelbase;
+  for (const Unit& u : vehicle.units) shortest = std::min(shortest, u.wheelbase);
+  const double first_step = std::min(s1 - s0, 0.05 * shortest);
+
+  auto stepper = odeint::make_dense_output(heading_tolerance, 0.0,
+                                           odeint::runge_kutta_dopri5<State>());
+  stepper.initialize(theta, s0, first_step);
+  State x(n);
+  while (stepper.current_time() < s1) {
+    const auto [a, b_raw] = stepper.do_step(rhs);
+    const double b = std::min(b_raw, s1);
+    if (b <= a) break;
+    DensePiece piece;
+    piece.s0 = a;
+    piece.s1 = b;
+    piece.theta.resize(DensePiece::kNodes * n);
+    for (int k = 0; k < DensePiece::kNodes; ++k) {
+      stepper.calc_state(dense_node(a, b, k), x);
+      std::copy(x.begin(), x.end(), piece.theta.begin() + k * n);
+    }
+    model.add(std::move(piece));
+  }
+  stepper.calc_state(s1, x);
+  return x;
+}
+
+}  // namespace offtrack::geom::detail

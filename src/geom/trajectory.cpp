@@ -1,0 +1,63 @@
+// Trajectory evaluation and event descriptions. See trajectory.hpp.
+#include "geom/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "geom/kinematics.hpp"
+
+namespace offtrack::geom {
+
+double VehicleState::steer() const { return wrap_pi(lead.heading - theta.front()); }
+
+double VehicleState::articulation(std::size_t j) const { return wrap_pi(theta[j] - theta[j + 1]); }
+
+Trajectory::Trajectory(const Vehicle& vehicle, const Path& path,
+                       std::shared_ptr<const detail::TrajectoryModel> model)
+    : vehicle_(vehicle), path_(path), model_(std::move(model)) {}
+
+VehicleState Trajectory::at(double s) const {
+  s = std::clamp(s, 0.0, length());
+  const std::size_t n = vehicle_.size();
+  VehicleState st;
+  st.lead = path_.at(s);
+  st.theta.resize(n);
+  st.front.resize(n);
+  st.rear.resize(n);
+  model_->headings(s, st.theta);
+  if (model_->rear_positions(s, st.rear)) {
+    st.front[0] = st.lead.position;
+    for (std::size_t j = 1; j < n; ++j)
+      st.front[j] = st.rear[j - 1] + vehicle_.units[j - 1].hitch * unit(st.theta[j - 1]);
+  } else {
+    unit_positions(vehicle_, st.lead.position, st.theta, st.front, st.rear);
+  }
+  return st;
+}
+
+std::string describe(const Event& event, const Vehicle& vehicle) {
+  const std::string& name = vehicle.units.at(event.unit).name;
+  switch (event.kind) {
+    case EventKind::steering_lock:
+      return fmt::format(
+          "steering lock exceeded from s = {:.3f} m to {:.3f} m: needs {:.2f} deg, lock is "
+          "{:.2f} deg ({})",
+          event.s_begin, event.s_end, deg(event.peak), deg(event.limit), name);
+    case EventKind::articulation_limit:
+      return fmt::format(
+          "articulation limit exceeded (jackknife) between unit {} ({}) and unit {} from s = "
+          "{:.3f} m to {:.3f} m: reaches {:.2f} deg, limit {:.2f} deg",
+          event.unit + 1, name, event.unit + 2, event.s_begin, event.s_end, deg(event.peak),
+          deg(event.limit));
+    case EventKind::pushed_backwards:
+      return fmt::format(
+          "unit {} ({}) is pushed backwards (its rear axle moves against the driving direction) "
+          "from s = {:.3f} m to {:.3f} m",
+          event.unit + 1, name, event.s_begin, event.s_end);
+  }
+  return "unknown event";
+}
+
+}  // namespace offtrack::geom

@@ -1,0 +1,45 @@
+// Vehicle validation. See vehicle.hpp.
+#include "geom/vehicle.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "geom/vec.hpp"
+
+namespace offtrack::geom {
+
+void validate(const Vehicle& vehicle) {
+  if (vehicle.units.empty()) throw std::invalid_argument("vehicle: needs at least one unit");
+  for (std::size_t j = 0; j < vehicle.units.size(); ++j) {
+    const Unit& u = vehicle.units[j];
+    const std::string who = "vehicle unit " + std::to_string(j + 1) + " (" + u.name + "): ";
+    auto positive = [&](double v, const char* what) {
+      if (!(std::isfinite(v) && v > 0))
+        throw std::invalid_argument(who + what + " must be positive and finite");
+    };
+    positive(u.wheelbase, "wheelbase");
+    positive(u.width, "width");
+    positive(u.length, "length");
+    positive(u.track, "track");
+    if (!std::isfinite(u.hitch)) throw std::invalid_argument(who + "hitch must be finite");
+    if (!std::isfinite(u.front_overhang))
+      throw std::invalid_argument(who + "front_overhang must be finite");
+    for (double a : u.axles)
+      if (!(std::isfinite(a) && a >= 0))
+        throw std::invalid_argument(who + "axle positions must be finite and >= 0");
+    if (u.max_steer) {
+      if (j != 0) throw std::invalid_argument(who + "only the first unit is steered");
+      if (!(*u.max_steer > 0 && *u.max_steer < pi / 2))
+        throw std::invalid_argument(who + "max steer must lie in (0, 90) degrees");
+    }
+    if (u.max_articulation) {
+      if (j + 1 == vehicle.units.size())
+        throw std::invalid_argument(who + "the last unit has no coupling to limit");
+      if (!(*u.max_articulation > 0 && *u.max_articulation <= pi))
+        throw std::invalid_argument(who + "max articulation must lie in (0, 180] degrees");
+    }
+  }
+}
+
+}  // namespace offtrack::geom

@@ -15,9 +15,9 @@ using State = std::vector<double>;
 double heading_tolerance_for(const Vehicle& vehicle, double tolerance) {
   double reach = 0.0;
   for (const Unit& u : vehicle.units) reach += u.wheelbase + std::abs(u.hitch);
-  // A further factor 1/10: the step controller bounds the local error, and a few steps' errors
+  // A further factor 1/100: the step controller bounds the local error, and many steps' errors
   // add up before the tractrix contracts them.
-  return 0.1 * tolerance / reach;
+  return 0.01 * tolerance / reach;
 }
 
 std::vector<double> integrate_segment(const Vehicle& vehicle, const Path& path,

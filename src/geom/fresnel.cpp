@@ -97,7 +97,7 @@ cplx fresnel(double x) {
 
 cplx clothoid_integral(double b, double c, double u) {
   if (!(u > 0)) return 0.0;
-  if (std::abs(c) * u * u < 1e-3 || b * b > 1e4 * std::abs(c)) return clothoid_taylor(b, c, u);
+  if (std::abs(c) * u * u < 1e-3 || b * b > 50 * std::abs(c)) return clothoid_taylor(b, c, u);
   if (c < 0) return std::conj(clothoid_integral(-b, -c, u));
   // b t + c t^2/2 = (c/2)(t + b/c)^2 - b^2/(2c); with w = (t + b/c) sqrt(c/pi) the square term is
   // (pi/2) w^2, so J = exp(-i b^2/(2c)) sqrt(pi/c) [F(w1) - F(w0)].

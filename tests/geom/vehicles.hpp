@@ -1,0 +1,41 @@
+// Vehicles used by the geometry tests, in SI.
+#pragma once
+
+#include "geom/vehicle.hpp"
+
+namespace offtrack::test {
+
+inline constexpr double ft = 0.3048;
+
+inline geom::Unit simple_unit(const char* name, double L, double hitch = 0.0) {
+  geom::Unit u;
+  u.name = name;
+  u.wheelbase = L;
+  u.hitch = hitch;
+  u.width = 2.5;
+  u.front_overhang = 1.0;
+  u.length = L + 2.0;
+  u.track = 2.5;
+  return u;
+}
+
+inline geom::Vehicle single(double L) {
+  return {"single", "test", {simple_unit("unit", L)}};
+}
+
+/// Sayers 1986 Table 1: 60-ft tractor-semitrailer, L1 = 17.5 ft, lambda1 = 2.1 ft, L2 = 40 ft.
+inline geom::Vehicle sayers_table1() {
+  return {"Sayers Table 1",
+          "Sayers 1986 Table 1",
+          {simple_unit("tractor", 17.5 * ft, 2.1 * ft), simple_unit("semitrailer", 40.0 * ft)}};
+}
+
+/// Sayers 1986 Table 2: 65-ft doubles.
+inline geom::Vehicle sayers_table2() {
+  return {"Sayers Table 2",
+          "Sayers 1986 Table 2",
+          {simple_unit("tractor", 11.0 * ft, 1.8 * ft), simple_unit("semitrailer", 22.8 * ft, -2.2 * ft),
+           simple_unit("dolly", 6.1 * ft, 0.0), simple_unit("pup", 22.8 * ft)}};
+}
+
+}  // namespace offtrack::test

@@ -23,6 +23,7 @@ endfunction()
 
 offtrack_add_test_suite(geom offtrack::geom)
 offtrack_add_test_suite(io offtrack::io)
+offtrack_add_test_suite(validation offtrack::io)
 offtrack_add_test_suite(cli offtrack::io)
 if(TARGET offtrack::render)
   offtrack_add_test_suite(render offtrack::render)

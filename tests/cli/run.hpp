@@ -1,0 +1,94 @@
+// Running the built `offtrack` binary from tests: exit code, stdout and stderr captured, inputs
+// written into a private temporary directory (never into the repository).
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+namespace offtrack::test {
+
+namespace fs = std::filesystem;
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh directory under the system temp directory, removed (with its contents) at scope end.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    dir_ = fs::temp_directory_path() /
+           ("offtrack-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::create_directories(dir_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  /// Path of `name` inside the directory.
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  /// Writes `text` to `name` and returns its path.
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return path(name);
+  }
+  /// Number of entries (files written by the test plus anything the program left behind).
+  std::size_t entries() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
+  }
+  const fs::path& dir() const { return dir_; }
+
+ private:
+  fs::path dir_;
+};
+
+struct RunResult {
+  int code = -1;  ///< exit status, or -1 if the program did not exit normally
+  std::string out, err;
+};
+
+/// Single-quotes `arg` for /bin/sh.
+inline std::string shell_quote(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// Runs OFFTRACK_BINARY with `args`; stdout and stderr go through files in `tmp`.
+inline RunResult run(const TempDir& tmp, std::initializer_list<std::string> args) {
+  std::string cmd = shell_quote(OFFTRACK_BINARY);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  const fs::path out = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stdout");
+  const fs::path err = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stderr");
+  cmd += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  if (status != -1 && WIFEXITED(status)) r.code = WEXITSTATUS(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+/// A file of the repository (templates/, tests/data/).
+inline std::string source_file(const std::string& relative) {
+  return (fs::path(OFFTRACK_SOURCE_DIR) / relative).string();
+}
+
+}  // namespace offtrack::test

@@ -1,0 +1,129 @@
+// io.vehicle: the vehicle file reader (keys, SI conversion, validation messages).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "geom/vec.hpp"
+#include "io/vehicle_file.hpp"
+
+using offtrack::io::InputError;
+using offtrack::io::read_vehicle_string;
+
+namespace {
+
+const std::string header = "name = 'test'\nunits = 'ft'\nsource = 'unit test'\n";
+const std::string tractor =
+    "[[unit]]\nname = 'tractor'\nwheelbase = 17.5\nhitch = 2.1\nwidth = 8.0\n"
+    "front_overhang = 3.0\nlength = 24.0\ntrack = 8.0\n";
+const std::string trailer =
+    "[[unit]]\nname = 'trailer'\nwheelbase = 40.0\nwidth = 8.5\nfront_overhang = 6.4\n"
+    "length = 48.0\ntrack = 8.5\n";
+
+std::string error_of(const std::string& text) {
+  try {
+    read_vehicle_string(text, "v.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// `text` with the first occurrence of `from` replaced by `to`.
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  const auto i = text.find(from);
+  REQUIRE(i != std::string::npos);
+  return text.replace(i, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("io.vehicle.reads_and_converts_feet_exactly") {
+  const auto vf = read_vehicle_string(header + "notes = 'n'\n" + tractor + trailer, "v.toml");
+  CHECK(vf.units == offtrack::io::Units::ft);
+  CHECK(vf.notes == "n");
+  REQUIRE(vf.vehicle.size() == 2);
+  const auto& u = vf.vehicle.units[0];
+  CHECK(u.name == "tractor");
+  CHECK(u.wheelbase == 17.5 * 0.3048);
+  CHECK(u.hitch == 2.1 * 0.3048);
+  CHECK(u.front_overhang == 3.0 * 0.3048);
+  CHECK(vf.vehicle.units[1].hitch == 0.0);
+  CHECK_FALSE(u.max_steer.has_value());
+  CHECK(vf.vehicle.source == "unit test");
+}
+
+TEST_CASE("io.vehicle.angles_in_degrees_become_radians") {
+  const auto vf = read_vehicle_string(
+      header +
+          with(tractor, "track = 8.0\n",
+               "track = 8.0\nmax_steer_deg = 45\nmax_articulation_deg = 90\naxles = [0, 17.5]\n") +
+          trailer,
+      "v.toml");
+  const auto& u = vf.vehicle.units[0];
+  CHECK(*u.max_steer == Approx(offtrack::geom::pi / 4));
+  CHECK(*u.max_articulation == Approx(offtrack::geom::pi / 2));
+  CHECK(u.axles == std::vector<double>{0.0, 17.5 * 0.3048});
+}
+
+TEST_CASE("io.vehicle.unit_name_defaults") {
+  const auto vf = read_vehicle_string(header + with(tractor, "name = 'tractor'\n", ""), "v.toml");
+  CHECK(vf.vehicle.units[0].name == "unit 1");
+}
+
+TEST_CASE("io.vehicle.non_positive_or_non_finite_dimensions") {
+  CHECK(error_of(header + with(tractor, "wheelbase = 17.5", "wheelbase = -3")) ==
+        "v.toml:6:13: key 'unit[1].wheelbase': must be a positive, finite length (got -3)");
+  CHECK_THAT(error_of(header + with(tractor, "width = 8.0", "width = 0")),
+             Catch::Contains("v.toml:8:9: key 'unit[1].width': must be a positive"));
+  CHECK_THAT(error_of(header + with(tractor, "length = 24.0", "length = nan")),
+             Catch::Contains("key 'unit[1].length'"));
+  CHECK_THAT(error_of(header + with(tractor, "track = 8.0", "track = inf")),
+             Catch::Contains("key 'unit[1].track'"));
+  CHECK_THAT(error_of(header + with(tractor, "hitch = 2.1", "hitch = -inf")),
+             Catch::Contains("key 'unit[1].hitch': must be a finite length"));
+  CHECK_THAT(error_of(header + tractor + with(trailer, "wheelbase = 40.0", "wheelbase = 0.0")),
+             Catch::Contains("v.toml:14:13: key 'unit[2].wheelbase'"));
+}
+
+TEST_CASE("io.vehicle.angle_ranges") {
+  CHECK_THAT(
+      error_of(header + with(tractor, "track = 8.0", "track = 8.0\nmax_steer_deg = 90") + trailer),
+      Catch::Contains("v.toml:12:17: key 'unit[1].max_steer_deg': must be an angle"));
+  CHECK_THAT(
+      error_of(header + tractor + with(trailer, "track = 8.5", "track = 8.5\nmax_steer_deg = 30")),
+      Catch::Contains("key 'unit[2].max_steer_deg': allowed only on the first"));
+  CHECK_THAT(error_of(header + tractor +
+                      with(trailer, "track = 8.5", "track = 8.5\nmax_articulation_deg = 90")),
+             Catch::Contains("key 'unit[2].max_articulation_deg': not allowed on the last unit"));
+  CHECK_THAT(
+      error_of(header + with(tractor, "track = 8.0", "track = 8.0\nmax_articulation_deg = 181") +
+               trailer),
+      Catch::Contains("key 'unit[1].max_articulation_deg': must be an angle in degrees with 0 < x "
+                      "<= 180 (got 181)"));
+  CHECK_THAT(error_of(header + with(tractor, "track = 8.0", "track = 8.0\naxles = [0, -1]")),
+             Catch::Contains("key 'unit[1].axles[2]': must be a finite, non-negative length"));
+}
+
+TEST_CASE("io.vehicle.unknown_key_beats_missing_key") {
+  CHECK(error_of(header + with(tractor, "wheelbase", "wheelbse")) ==
+        "v.toml:6:1: unknown key 'unit[1].wheelbse' (did you mean 'wheelbase'?)");
+  CHECK_THAT(error_of(header + "colour = 'red'\n" + tractor),
+             Catch::Contains("v.toml:4:1: unknown key 'colour'"));
+}
+
+TEST_CASE("io.vehicle.missing_keys") {
+  CHECK_THAT(error_of(header + with(tractor, "track = 8.0\n", "")),
+             Catch::Contains("v.toml:4:1: key 'unit[1].track': missing required key"));
+  CHECK_THAT(error_of(header),
+             Catch::Contains("key 'unit': a vehicle needs at least one [[unit]]"));
+  CHECK_THAT(error_of("units = 'ft'\nsource = 'x'\n" + tractor),
+             Catch::Contains("v.toml:1:1: key 'name': missing required key"));
+  CHECK_THAT(error_of(with(header, "'ft'", "'feet'") + tractor),
+             Catch::Contains("v.toml:2:9: key 'units': must be one of \"m\", \"ft\""));
+}
+
+TEST_CASE("io.vehicle.wrong_types") {
+  CHECK(error_of(header + with(tractor, "wheelbase = 17.5", "wheelbase = '17.5'")) ==
+        "v.toml:6:13: key 'unit[1].wheelbase': expected a number, got a string");
+  CHECK_THAT(error_of(header + "[unit]\nwheelbase = 1\n"),
+             Catch::Contains("key 'unit': expected an array of tables ([[unit]]), got a table"));
+}

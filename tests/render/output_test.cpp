@@ -1,0 +1,338 @@
+// Real readers check the files: poppler (pdfinfo, pdftoppm), librsvg (rsvg-convert), and the PNG
+// header. Sizes are compared in mm; 1 pt = 25.4/72 mm.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+
+#include "demo_scene.hpp"
+#include "io/error.hpp"
+#include "render/render.hpp"
+#include "tools.hpp"
+
+using namespace offtrack::render;
+using namespace offtrack::render::test;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
+
+Style style_named(const std::string& name) { return read_style(find_style(name, styles_dir)); }
+
+PageSetup page_of(const std::string& paper, Orientation o) {
+  return PageSetup{parse_paper(paper), o, {}};
+}
+
+/// A style whose "curve" role is a plain 0.2 mm black line and whose "envelope_fill" is solid
+/// black with no outline: exact shapes to measure.
+Style measuring_style() {
+  Style s = default_style();
+  s.roles["curve"] = RoleStyle{};
+  s.roles["curve"].line_width_mm = 0.2;
+  RoleStyle solid;
+  solid.stroke = Rgba{0, 0, 0, 0};
+  solid.fill = Rgba{0, 0, 0, 255};
+  s.roles["envelope_fill"] = solid;
+  return s;
+}
+
+void require_tool(const std::string& name) {
+  INFO("the render tests need " << name << " (poppler-utils / librsvg2-bin)");
+  REQUIRE(have_tool(name));
+}
+
+/// Width and height in mm of the first page, from pdfinfo's "Page size: W x H pts".
+std::pair<double, double> pdf_page_mm(const std::string& path) {
+  const Run r = run("pdfinfo '" + path + "'");
+  REQUIRE(r.exit_code == 0);
+  std::smatch m;
+  REQUIRE(std::regex_search(r.out, m, std::regex(R"(Page size:\s+([0-9.]+) x ([0-9.]+) pts)")));
+  return {std::stod(m[1]) * 25.4 / 72, std::stod(m[2]) * 25.4 / 72};
+}
+
+std::pair<int, int> png_size(const std::string& bytes) {
+  REQUIRE(bytes.size() > 24);
+  REQUIRE(bytes.substr(1, 3) == "PNG");
+  const auto be32 = [&](std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return static_cast<int>(v);
+  };
+  return {be32(16), be32(20)};
+}
+
+}  // namespace
+
+TEST_CASE("render.pdf.page_size_equals_paper") {
+  require_tool("pdfinfo");
+  TempDir dir("pdfsize");
+  const Style style = style_named("aashto");
+  for (auto [paper, o] : {std::pair{"A4", Orientation::portrait}, {"A3", Orientation::landscape},
+                          {"A0", Orientation::portrait}, {"ANSI D", Orientation::landscape},
+                          {"letter", Orientation::portrait}, {"tabloid", Orientation::landscape}}) {
+    INFO(paper);
+    const PageSetup page = page_of(paper, o);
+    const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+    const std::string path = dir.file("page.pdf");
+    render(scene, style, page, place_centred(world_bounds(scene), Scale::metric(200), page.drawable()),
+           Format::pdf, path);
+    const auto [w, h] = pdf_page_mm(path);
+    CHECK(w == Approx(page.width_mm()).margin(0.01));
+    CHECK(h == Approx(page.height_mm()).margin(0.01));
+  }
+}
+
+TEST_CASE("render.svg.rsvg_convert_renders_it_at_paper_size") {
+  require_tool("rsvg-convert");
+  TempDir dir("svg");
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  for (const char* name : {"aashto", "report", "draft"}) {
+    INFO(name);
+    const std::string svg = dir.file(std::string(name) + ".svg");
+    render(scene, style_named(name), page,
+           place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::svg, svg);
+    const std::string text = read_bytes(svg);
+    CHECK_THAT(text, Contains("width=\"297mm\""));
+    CHECK_THAT(text, Contains("height=\"210mm\""));
+    CHECK_THAT(text, Contains("viewBox=\"0 0 297 210\""));
+    // 96 px per inch: 297 mm -> 1122.5 px.
+    const Run r = run("rsvg-convert --dpi-x 96 --dpi-y 96 -o '" + dir.file("out.png") + "' '" +
+                      svg + "'");
+    CHECK(r.exit_code == 0);
+    const auto [w, h] = png_size(read_bytes(dir.file("out.png")));
+    CHECK(std::abs(w - 297 / 25.4 * 96) <= 1);
+    CHECK(std::abs(h - 210 / 25.4 * 96) <= 1);
+  }
+}
+
+TEST_CASE("render.png.pixel_size_is_paper_times_dpi") {
+  const PageSetup page = page_of("A4", Orientation::portrait);
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Style style = style_named("report");
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  for (double dpi : {30.0, 72.0, 96.0, 150.0, 300.0}) {
+    INFO(dpi);
+    RenderOptions opt;
+    opt.dpi = dpi;
+    const auto [w, h] = png_size(render_to_memory(scene, style, page, pl, Format::png, opt));
+    CHECK(w == std::lround(210 / 25.4 * dpi));
+    CHECK(h == std::lround(297 / 25.4 * dpi));
+  }
+}
+
+TEST_CASE("render.png.dpi_outside_range_is_an_input_error") {
+  const PageSetup a4 = page_of("A4", Orientation::portrait);
+  CHECK_THROWS_WITH(validate_dpi(29.9, a4, "--dpi"), Contains("option '--dpi'") && Contains("[30, 1200]"));
+  CHECK_THROWS_WITH(validate_dpi(1201, a4), Contains("[30, 1200]"));
+  CHECK_THROWS_AS(validate_dpi(std::nan(""), a4), offtrack::io::InputError);
+  CHECK_NOTHROW(validate_dpi(1200, a4));
+  CHECK_THROWS_WITH(validate_dpi(1200, page_of("A0", Orientation::portrait)),
+                    Contains("32767"));
+  RenderOptions opt;
+  opt.dpi = 10;
+  CHECK_THROWS_AS(render_to_memory(Scene{}, default_style(), a4, Placement{}, Format::png, opt),
+                  offtrack::io::InputError);
+}
+
+TEST_CASE("render.svg.measured_distance_equals_world_length_over_scale") {
+  // A 10 m line at 1:500 is 20 mm on paper; the SVG's user unit is the mm.
+  Scene scene;
+  scene.layer("l").add(Polyline{{Vec2(3, 7), Vec2(13, 7)}}, "curve");       // 10 m east
+  scene.layer("l").add(Polyline{{Vec2(3, 7), Vec2(3 + 6, 7 + 8)}}, "curve");  // 10 m slanted
+  const PageSetup page = page_of("A4", Orientation::portrait);
+  Placement pl;
+  pl.scale = parse_scale("1:500");
+  pl.world_origin = Vec2(3, 7);
+  pl.paper_origin = Vec2(50, 100);
+  const std::string svg = render_to_memory(scene, measuring_style(), page, pl, Format::svg);
+  // Cairo writes each stroke as <path ... d="M x y L x y " ... transform="matrix(...)"/>.
+  const std::regex path_re(R"re(<path[^>]*d="M ([-0-9.]+) ([-0-9.]+) L ([-0-9.]+) ([-0-9.]+) "[^>]*>)re");
+  const std::regex matrix_re(R"re(transform="matrix\(([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+)\)")re");
+  std::vector<std::pair<Vec2, Vec2>> lines;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re); it != std::sregex_iterator();
+       ++it) {
+    const std::smatch& m = *it;
+    Vec2 a(std::stod(m[1]), std::stod(m[2])), b(std::stod(m[3]), std::stod(m[4]));
+    const std::string tag = m[0];
+    std::smatch t;
+    if (std::regex_search(tag, t, matrix_re)) {
+      double k[6];
+      for (int i = 0; i < 6; ++i) k[i] = std::stod(t[i + 1]);
+      const auto apply = [&](Vec2 p) {
+        return Vec2(k[0] * p.x() + k[2] * p.y() + k[4], k[1] * p.x() + k[3] * p.y() + k[5]);
+      };
+      a = apply(a);
+      b = apply(b);
+    }
+    lines.emplace_back(a, b);
+  }
+  INFO(svg.substr(0, 3000));
+  REQUIRE(lines.size() == 2);
+  CHECK((lines[0].second - lines[0].first).norm() == Approx(20.0).margin(1e-4));
+  CHECK((lines[1].second - lines[1].first).norm() == Approx(20.0).margin(1e-4));
+  // Placement: world (3, 7) at paper (50, 100) mm from the bottom-left; SVG y runs down.
+  CHECK(lines[0].first.x() == Approx(50).margin(1e-4));
+  CHECK(lines[0].first.y() == Approx(297 - 100).margin(1e-4));
+  CHECK(lines[1].second.x() == Approx(50 + 12).margin(1e-4));
+  CHECK(lines[1].second.y() == Approx(297 - 100 - 16).margin(1e-4));
+}
+
+TEST_CASE("render.pdf.measured_distance_equals_world_length_over_scale") {
+  // A 10 m x 2 m solid rectangle at 1:500 must be 20 x 4 mm on the PDF page. Poppler rasterises
+  // a crop at 1200 dpi; the anti-aliased coverage summed along a row (column) is the width
+  // (height) in pixels, good to a small fraction of a pixel (1 px = 0.0212 mm).
+  require_tool("pdftoppm");
+  TempDir dir("pdfmeasure");
+  Scene scene;
+  scene.layer("l").add(Polygon{{{Vec2(0, 0), Vec2(10, 0), Vec2(10, 2), Vec2(0, 2)}}},
+                       "envelope_fill");
+  const PageSetup page = page_of("A4", Orientation::portrait);
+  Placement pl;
+  pl.scale = Scale::metric(500);
+  pl.paper_origin = Vec2(50, 100);  // rectangle: x 50..70 mm, y 100..104 mm (from the bottom)
+  const std::string pdf = dir.file("m.pdf");
+  render(scene, measuring_style(), page, pl, Format::pdf, pdf);
+
+  const double dpi = 1200, px_per_mm = dpi / 25.4;
+  // Crop 40..80 mm across, 297-110 .. 297-94 mm down (top-left origin).
+  const int x0 = static_cast<int>(40 * px_per_mm), y0 = static_cast<int>((297 - 110) * px_per_mm);
+  const int cw = static_cast<int>(40 * px_per_mm), ch = static_cast<int>(16 * px_per_mm);
+  const Run r = run("pdftoppm -r 1200 -gray -x " + std::to_string(x0) + " -y " +
+                    std::to_string(y0) + " -W " + std::to_string(cw) + " -H " +
+                    std::to_string(ch) + " '" + pdf + "' '" + dir.file("crop") + "'");
+  REQUIRE(r.exit_code == 0);
+  std::string pgm;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    if (e.path().extension() == ".pgm") pgm = read_bytes(e.path().string());
+  REQUIRE(pgm.substr(0, 2) == "P5");
+  // Header: "P5\n<w> <h>\n255\n".
+  std::istringstream header(pgm);
+  std::string magic;
+  int w = 0, h = 0, maxval = 0;
+  header >> magic >> w >> h >> maxval;
+  const std::size_t data = static_cast<std::size_t>(header.tellg()) + 1;
+  REQUIRE(w == cw);
+  REQUIRE(h == ch);
+  const auto ink = [&](int x, int y) {
+    return (255 - static_cast<unsigned char>(pgm[data + static_cast<std::size_t>(y) * w + x])) /
+           255.0;
+  };
+  double row = 0, col = 0;
+  for (int x = 0; x < w; ++x) row += ink(x, h / 2);
+  for (int y = 0; y < h; ++y) col += ink(w / 2, y);
+  CHECK(row / px_per_mm == Approx(20.0).margin(0.01));
+  CHECK(col / px_per_mm == Approx(4.0).margin(0.01));
+}
+
+TEST_CASE("render.output.byte_reproducible") {
+  const PageSetup page = page_of("A3", Orientation::landscape);
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(100), page.drawable());
+  for (const char* name : {"aashto", "report", "draft"}) {
+    const Style style = style_named(name);
+    for (Format f : {Format::pdf, Format::svg, Format::png}) {
+      INFO(name << " format " << static_cast<int>(f));
+      const std::string a = render_to_memory(scene, style, page, pl, f);
+      // Something else rendered in between must not leak into the next document (ids, caches).
+      (void)render_to_memory(demo_scene(100, 100), style_named("report"), page, pl, f);
+      const std::string b = render_to_memory(scene, style, page, pl, f);
+      CHECK(a.size() > 1000);
+      CHECK(a == b);
+    }
+  }
+}
+
+TEST_CASE("render.pdf.dates_and_metadata_are_fixed") {
+  require_tool("pdfinfo");
+  TempDir dir("pdfdate");
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  RenderOptions opt;
+  opt.title = "WB-67 180 degree turn";
+  const std::string path = dir.file("d.pdf");
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  render(Scene{}, default_style(), page, Placement{}, Format::pdf, path, opt);
+  Run r = run("TZ=UTC pdfinfo -isodates '" + path + "'");
+  CHECK_THAT(r.out, Contains("2000-01-01T00:00:00"));
+  CHECK_THAT(r.out, Contains("WB-67 180 degree turn"));
+  CHECK_THAT(r.out, Contains("offtrack"));
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);  // 2023-11-14T22:13:20Z
+  render(Scene{}, default_style(), page, Placement{}, Format::pdf, path, opt);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  r = run("TZ=UTC pdfinfo -isodates '" + path + "'");
+  CHECK_THAT(r.out, Contains("2023-11-14T22:13:20"));
+}
+
+TEST_CASE("render.png.overlay_style_is_transparent") {
+  TempDir dir("alpha");
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  RenderOptions opt;
+  opt.dpi = 30;
+  const std::string script = std::string(OFFTRACK_SOURCE_DIR) + "/tests/render/png_pixel.py";
+  render(scene, style_named("aashto"), page, pl, Format::png, dir.file("a.png"), opt);
+  render(scene, style_named("report"), page, pl, Format::png, dir.file("r.png"), opt);
+  CHECK(run("python3 '" + script + "' '" + dir.file("a.png") + "' 2 2").out == "0 0 0 0\n");
+  CHECK(run("python3 '" + script + "' '" + dir.file("r.png") + "' 2 2").out == "255 255 255 255\n");
+}
+
+TEST_CASE("render.output.atomic_write_leaves_nothing_partial") {
+  TempDir dir("atomic");
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  const std::string path = dir.file("keep.pdf");
+  render(Scene{}, default_style(), page, Placement{}, Format::pdf, path);
+  const std::string before = read_bytes(path);
+  // A scene that cannot be drawn: the existing file stays as it was.
+  Scene bad;
+  bad.layer("x").add(Polyline{{Vec2(0, 0), Vec2(1, 1)}}, "no_such_role");
+  CHECK_THROWS_WITH(render(bad, default_style(), page, Placement{}, Format::pdf, path),
+                    Contains("unknown style role 'no_such_role'") && Contains("layer 'x' item 0"));
+  CHECK(read_bytes(path) == before);
+  // An unwritable destination: an InputError naming it, and no temporary left behind.
+  CHECK_THROWS_WITH(render(Scene{}, default_style(), page, Placement{}, Format::svg,
+                           dir.file("no/such/dir/x.svg")),
+                    Contains("no/such/dir/x.svg"));
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    (void)e;
+    ++files;
+  }
+  CHECK(files == 1);
+}
+
+TEST_CASE("render.scene.invalid_items_are_named") {
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  Scene s;
+  s.layer("paths").add(Polyline{{Vec2(0, 0), Vec2(1, 1)}}, "curve");
+  s.layer("paths").add(Circle{Vec2(0, 0), -1}, "circle");
+  CHECK_THROWS_WITH(validate(s, default_style()), Contains("layer 'paths' item 1") && Contains("radius"));
+  Scene n;
+  n.layer("p").add(Polyline{{Vec2(0, 0), Vec2(std::nan(""), 1)}}, "curve");
+  CHECK_THROWS_WITH(render_to_memory(n, default_style(), page, Placement{}, Format::svg),
+                    Contains("non-finite"));
+  CHECK(format_for_path("a/b.PDF") == Format::pdf);
+  CHECK(format_for_path("x.svg") == Format::svg);
+  CHECK_THROWS_WITH(format_for_path("x.jpeg", "-o"), Contains(".pdf, .svg or .png"));
+}
+
+TEST_CASE("render.demo.sheets_for_looking_at") {
+  // Writes the demo scene in every style to $OFFTRACK_DEMO_DIR (if set) for a human to look at.
+  const char* out = std::getenv("OFFTRACK_DEMO_DIR");
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  for (const char* name : {"aashto", "report", "draft"}) {
+    RenderOptions opt;
+    opt.dpi = 150;
+    const std::string png = render_to_memory(scene, style_named(name), page, pl, Format::png, opt);
+    CHECK(png.size() > 1000);
+    if (out) {
+      render(scene, style_named(name), page, pl, Format::png, std::string(out) + "/" + name + ".png", opt);
+      render(scene, style_named(name), page, pl, Format::pdf, std::string(out) + "/" + name + ".pdf");
+      render(scene, style_named(name), page, pl, Format::svg, std::string(out) + "/" + name + ".svg");
+    }
+  }
+}

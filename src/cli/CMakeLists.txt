@@ -4,6 +4,8 @@ if(NOT OFFTRACK_CLI_SOURCES)
   return()
 endif()
 add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
+# The command sits at the top of the build tree: build/offtrack.
+set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io CLI11::CLI11 fmt::fmt
                                        offtrack_warnings)
 if(TARGET offtrack::render)

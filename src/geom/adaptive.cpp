@@ -15,9 +15,9 @@ using State = std::vector<double>;
 double heading_tolerance_for(const Vehicle& vehicle, double tolerance) {
   double reach = 0.0;
   for (const Unit& u : vehicle.units) reach += u.wheelbase + std::abs(u.hitch);
-  // A further factor 1/100: the step controller bounds the local error, and many steps' errors
-  // add up before the tractrix contracts them.
-  return 0.01 * tolerance / reach;
+  // A further factor 1/30: the step controller bounds the local error, and a few steps' errors
+  // add up before the tractrix contracts them (forward motion is contracting).
+  return 0.03 * tolerance / reach;
 }
 
 std::vector<double> integrate_segment(const Vehicle& vehicle, const Path& path,
@@ -29,12 +29,16 @@ std::vector<double> integrate_segment(const Vehicle& vehicle, const Path& path,
   std::vector<double> w(n);
   auto rhs = [&](const State& x, State& dxds, double s) {
     dxds.resize(n);
-    unit_rates(vehicle, path.at(s, segment), x, dxds, w);
+    unit_rates(vehicle, path.tangent_at(s, segment), x, dxds, w);
   };
 
   double shortest = vehicle.units.front().wheelbase;
   for (const Unit& u : vehicle.units) shortest = std::min(shortest, u.wheelbase);
   const double first_step = std::min(s1 - s0, 0.05 * shortest);
+  // Reversing is unstable: an error made early in a reverse segment grows like
+  // exp(distance / wheelbase) by its end, so tighten the target by that factor (capped).
+  if (path.segment(segment).direction < 0)
+    heading_tolerance *= std::exp(-std::min((s1 - s0) / shortest, 20.0));
 
   auto stepper = odeint::make_dense_output(heading_tolerance, 0.0,
                                            odeint::runge_kutta_dopri5<State>());

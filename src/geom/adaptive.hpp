@@ -10,7 +10,9 @@ namespace offtrack::geom::detail {
 
 /// Integrates dtheta/ds (kinematics.hpp) over path segment `segment` from the headings `theta`
 /// at its start, appending DensePieces (one per accepted step) to `model`, and returns the
-/// headings at its end. `heading_tolerance` is the absolute error target per step (radians).
+/// headings at its end. `heading_tolerance` is the absolute error target per step (radians); on a
+/// reverse segment it is tightened by exp(-length / shortest wheelbase), the growth of errors
+/// while pushing.
 /// Boost.Odeint's controlled Dormand–Prince 5(4) with dense output; each step's continuous
 /// extension is stored exactly (7 Chebyshev nodes for a quartic).
 std::vector<double> integrate_segment(const Vehicle& vehicle, const Path& path,

@@ -114,4 +114,12 @@ PathPoint Path::at(double s, std::size_t i) const {
   return {s, p.position, p.heading, seg.kappa_from + c * u, seg.direction};
 }
 
+PathPoint Path::tangent_at(double s, std::size_t i) const {
+  const Segment& seg = segments_[i];
+  const double u = s - starts_[i];
+  const double c = (seg.kappa_to - seg.kappa_from) / seg.length;
+  const double heading = poses_[i].heading + seg.direction * (seg.kappa_from * u + 0.5 * c * u * u);
+  return {s, poses_[i].position, heading, seg.kappa_from + c * u, seg.direction};
+}
+
 }  // namespace offtrack::geom

@@ -88,8 +88,12 @@ class Path {
 
   /// State at arc length s, clamped to [0, length()].
   PathPoint at(double s) const;
-  /// State at arc length s, evaluated on segment i (s may lie on either boundary of segment i).
+  /// State at arc length s, evaluated on segment i (s may lie on either boundary of segment i,
+  /// or beyond it: the segment's formulas continue analytically).
   PathPoint at(double s, std::size_t i) const;
+  /// As at(s, i) but without the position (left at the segment start): heading, curvature and
+  /// direction only — all the heading equations need, at a fraction of the cost.
+  PathPoint tangent_at(double s, std::size_t i) const;
 
  private:
   Pose start_;

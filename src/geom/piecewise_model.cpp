@@ -8,11 +8,17 @@
 
 namespace offtrack::geom::detail {
 
+namespace {
+// -cos(pi k / 6), k = 0..6: the Chebyshev–Lobatto nodes on [-1, 1], increasing.
+constexpr double kLobatto[DensePiece::kNodes] = {
+    -1.0, -0.86602540378443864676, -0.5, 0.0, 0.5, 0.86602540378443864676, 1.0};
+static_assert(DensePiece::kNodes == 7);
+}  // namespace
+
 double dense_node(double s0, double s1, int k) {
   if (k == 0) return s0;
   if (k == DensePiece::kNodes - 1) return s1;
-  const double x = -std::cos(pi * k / (DensePiece::kNodes - 1));  // in (-1, 1), increasing
-  return 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x;
+  return 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * kLobatto[k];
 }
 
 namespace {
@@ -45,11 +51,16 @@ void interpolate(const DensePiece& p, double s, std::span<double> theta) {
 
 }  // namespace
 
+void PiecewiseModel::add(Piece piece) {
+  starts_.push_back(piece_start(piece));
+  pieces_.push_back(std::move(piece));
+}
+
 void PiecewiseModel::headings(double s, std::span<double> theta) const {
   // The last piece whose start is <= s.
-  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s,
-                             [](double v, const Piece& p) { return v < piece_start(p); });
-  const Piece& piece = (it == pieces_.begin()) ? pieces_.front() : *std::prev(it);
+  const auto it = std::upper_bound(starts_.begin(), starts_.end(), s);
+  const std::size_t k = it == starts_.begin() ? 0 : static_cast<std::size_t>(it - starts_.begin()) - 1;
+  const Piece& piece = pieces_[k];
   if (const auto* d = std::get_if<DensePiece>(&piece)) {
     interpolate(*d, std::clamp(s, d->s0, d->s1), theta);
   } else {

@@ -32,7 +32,7 @@ using Piece = std::variant<DensePiece, TractrixPiece>;
 class PiecewiseModel final : public TrajectoryModel {
  public:
   PiecewiseModel(Path path, std::size_t units) : path_(std::move(path)), units_(units) {}
-  void add(Piece piece) { pieces_.push_back(std::move(piece)); }
+  void add(Piece piece);
   void headings(double s, std::span<double> theta) const override;
   std::size_t units() const { return units_; }
   const Path& path() const { return path_; }
@@ -41,6 +41,7 @@ class PiecewiseModel final : public TrajectoryModel {
   Path path_;
   std::size_t units_;
   std::vector<Piece> pieces_;
+  std::vector<double> starts_;  ///< s0 of each piece, for the lookup
 };
 
 /// Chebyshev–Lobatto node k of DensePiece on [s0, s1] (k = 0 is s0, kNodes-1 is s1).

@@ -19,9 +19,14 @@ Trajectory::Trajectory(const Vehicle& vehicle, const Path& path,
     : vehicle_(vehicle), path_(path), model_(std::move(model)) {}
 
 VehicleState Trajectory::at(double s) const {
+  VehicleState st;
+  at(s, st);
+  return st;
+}
+
+void Trajectory::at(double s, VehicleState& st) const {
   s = std::clamp(s, 0.0, length());
   const std::size_t n = vehicle_.size();
-  VehicleState st;
   st.lead = path_.at(s);
   st.theta.resize(n);
   st.front.resize(n);
@@ -34,7 +39,6 @@ VehicleState Trajectory::at(double s) const {
   } else {
     unit_positions(vehicle_, st.lead.position, st.theta, st.front, st.rear);
   }
-  return st;
 }
 
 std::string describe(const Event& event, const Vehicle& vehicle) {

@@ -71,6 +71,8 @@ class Trajectory {
 
   /// State at s (metres), clamped to [0, length()].
   VehicleState at(double s) const;
+  /// The same, reusing `out`'s storage (for dense sampling loops).
+  void at(double s, VehicleState& out) const;
 
   /// Conditions met along the way (filled by solve()).
   std::vector<Event> events;

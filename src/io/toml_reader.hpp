@@ -6,6 +6,7 @@
 // never asked for, with a "did you mean" suggestion — unknown keys are errors, never ignored.
 #pragma once
 
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <set>
@@ -61,6 +62,9 @@ class Table {
   void finish() const;
   /// Marks `key` as known without reading it (for keys read conditionally).
   void allow(std::string_view key) const;
+  /// Declares the full vocabulary of this table and runs finish(): call first, so that a
+  /// misspelt key is reported as unknown ("did you mean") rather than the right one as missing.
+  void only(std::initializer_list<std::string_view> keys) const;
 
   /// An InputError located at `key` (or at this table when the key is absent).
   [[nodiscard]] InputError error(std::string_view key, std::string message,

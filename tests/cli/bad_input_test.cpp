@@ -37,16 +37,7 @@ void expect_bad_trace(const std::string& vehicle, const std::string& path,
   const auto out = tmp.path("out.csv");
   std::vector<std::string> args{"trace", "--vehicle", v, "--path", p, "-o", out};
   args.insert(args.end(), extra.begin(), extra.end());
-  std::string cmd;
-  offtrack::test::RunResult r;
-  // run() takes an initializer list; spell out the common shapes.
-  switch (extra.size()) {
-    case 0: r = run(tmp, {args[0], args[1], args[2], args[3], args[4], args[5], args[6]}); break;
-    case 2:
-      r = run(tmp, {args[0], args[1], args[2], args[3], args[4], args[5], args[6], args[7], args[8]});
-      break;
-    default: FAIL("unsupported number of extra options");
-  }
+  const auto r = run(tmp, args);
   INFO("stderr: " << r.err);
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::StartsWith("offtrack: error: "));
@@ -61,8 +52,8 @@ void expect_bad_trace(const std::string& vehicle, const std::string& path,
 TEST_CASE("cli.bad_input.missing_file") {
   TempDir tmp;
   const auto p = tmp.write("p.toml", good_path);
-  const auto r = run(tmp, {"trace", "--vehicle", tmp.path("nope.toml"), "--path", p, "-o",
-                           tmp.path("out.csv")});
+  const auto r = run(
+      tmp, {"trace", "--vehicle", tmp.path("nope.toml"), "--path", p, "-o", tmp.path("out.csv")});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("nope.toml: cannot open file (No such file or directory)"));
   CHECK(tmp.entries() == 1);
@@ -85,7 +76,7 @@ TEST_CASE("cli.bad_input.missing_required_key") {
 
 TEST_CASE("cli.bad_input.wrong_type") {
   expect_bad_trace(good_vehicle, with(good_path, "radius = 41", "radius = '41'"),
-                   {"p.toml:6:15: key 'segment[2].arc.radius': expected a number, got a string"});
+                   {"p.toml:6:18: key 'segment[2].arc.radius': expected a number, got a string"});
 }
 
 TEST_CASE("cli.bad_input.non_positive_length") {
@@ -102,13 +93,13 @@ TEST_CASE("cli.bad_input.non_finite_length") {
 
 TEST_CASE("cli.bad_input.non_positive_radius") {
   expect_bad_trace(good_vehicle, with(good_path, "radius = 41", "radius = 0"),
-                   {"p.toml:6:15: key 'segment[2].arc.radius': must be a positive, finite length "
+                   {"p.toml:6:18: key 'segment[2].arc.radius': must be a positive, finite length "
                     "(got 0)"});
 }
 
 TEST_CASE("cli.bad_input.non_finite_radius") {
   expect_bad_trace(good_vehicle, with(good_path, "radius = 41", "radius = nan"),
-                   {"p.toml:6:15: key 'segment[2].arc.radius': must be a positive, finite length "
+                   {"p.toml:6:18: key 'segment[2].arc.radius': must be a positive, finite length "
                     "(got nan)"});
 }
 
@@ -130,8 +121,9 @@ TEST_CASE("cli.bad_input.non_positive_step") {
 }
 
 TEST_CASE("cli.bad_input.non_finite_step") {
-  expect_bad_trace(good_vehicle, good_path, {"option '--step': must be a positive, finite length "
-                                             "(got nan)"},
+  expect_bad_trace(good_vehicle, good_path,
+                   {"option '--step': must be a positive, finite length "
+                    "(got nan)"},
                    {"--step", "nan"});
 }
 
@@ -147,7 +139,7 @@ TEST_CASE("cli.bad_input.non_finite_tolerance") {
 
 TEST_CASE("cli.bad_input.angle_out_of_range") {
   expect_bad_trace(good_vehicle, with(good_path, "angle_deg = 90", "angle_deg = -90"),
-                   {"p.toml:6:32: key 'segment[2].arc.angle_deg': must be an angle in degrees "
+                   {"p.toml:6:34: key 'segment[2].arc.angle_deg': must be an angle in degrees "
                     "with 0 < x <= 3600 (got -90)"});
   expect_bad_trace(with(good_vehicle, "track = 8.0\n", "track = 8.0\nmax_steer_deg = 95\n"),
                    good_path, {"v.toml:12:17: key 'unit[1].max_steer_deg': must be an angle"});
@@ -180,10 +172,11 @@ TEST_CASE("cli.bad_input.step_too_small") {
 }
 
 TEST_CASE("cli.bad_input.unit_headings_count") {
-  expect_bad_trace(good_vehicle,
-                   with(good_path, "heading_deg = 90 }", "heading_deg = 90, unit_headings_deg = [0] }"),
-                   {"p.toml:2:61: key 'start.unit_headings_deg': gives 1 heading(s) but vehicle "
-                    "'tractor-semitrailer' has 2 unit(s)"});
+  expect_bad_trace(
+      good_vehicle,
+      with(good_path, "heading_deg = 90 }", "heading_deg = 90, unit_headings_deg = [0] }"),
+      {"p.toml:2:63: key 'start.unit_headings_deg': gives 1 heading(s) but vehicle "
+       "'tractor-semitrailer' has 2 unit(s)"});
 }
 
 TEST_CASE("cli.bad_input.usage_errors_exit_2") {
@@ -204,5 +197,6 @@ TEST_CASE("cli.bad_input.steady_radius") {
   const auto v = tmp.write("v.toml", good_vehicle);
   const auto r = run(tmp, {"steady", "--vehicle", v, "--radius", "-41"});
   CHECK(r.code == 2);
-  CHECK_THAT(r.err, Catch::Contains("option '--radius': must be a positive, finite length (got -41)"));
+  CHECK_THAT(r.err,
+             Catch::Contains("option '--radius': must be a positive, finite length (got -41)"));
 }

@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace offtrack::test {
 
@@ -70,7 +70,7 @@ inline std::string shell_quote(const std::string& arg) {
 }
 
 /// Runs OFFTRACK_BINARY with `args`; stdout and stderr go through files in `tmp`.
-inline RunResult run(const TempDir& tmp, std::initializer_list<std::string> args) {
+inline RunResult run(const TempDir& tmp, const std::vector<std::string>& args) {
   std::string cmd = shell_quote(OFFTRACK_BINARY);
   for (const auto& a : args) cmd += " " + shell_quote(a);
   const fs::path out = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stdout");

@@ -37,9 +37,9 @@ inline Scene demo_scene(double page_w_mm, double page_h_mm) {
   outer.insert(outer.end(), inner.begin(), inner.end());
   Ring hole = rectangle(c + 9.5 * geom::unit(-pi / 4), 1.5, 1.0, -pi / 4);
   s.layer("envelope").add(Polygon{{outer, hole}, FillRule::even_odd}, "envelope_fill");
-  s.layer("envelope").add(Hatch{{rectangle(Vec2(-6, -12), 3, 2, 0)}, FillRule::even_odd,
-                                geom::rad(45), 1.0},
-                          "angle_marks");
+  s.layer("envelope")
+      .add(Hatch{{rectangle(Vec2(-6, -12), 3, 2, 0)}, FillRule::even_odd, geom::rad(45), 1.0},
+           "angle_marks");
 
   auto& paths = s.layer("paths");
   paths.add(Polyline{arc_points(c, r_out, -pi / 2, 0.0)}, "front_overhang_path");
@@ -102,15 +102,16 @@ inline Scene demo_scene(double page_w_mm, double page_h_mm) {
     const double x = 15 + 10 * i;
     Ring r{Vec2(x, 14), Vec2(x + 10, 14), Vec2(x + 10, 16), Vec2(x, 16)};
     paper.add(Polygon{{r}}, i % 2 == 0 ? "scale_bar" : "title_block");
-    paper.add(Text{Vec2(x, 17), std::to_string(2 * i), HAlign::centre, VAlign::baseline, 0,
-                   std::nullopt},
-              "legend");
+    paper.add(
+        Text{Vec2(x, 17), std::to_string(2 * i), HAlign::centre, VAlign::baseline, 0, std::nullopt},
+        "legend");
   }
   paper.add(Text{Vec2(65, 17), "10 m", HAlign::centre, VAlign::baseline, 0, std::nullopt},
             "legend");
-  paper.add(Text{Vec2(page_w_mm / 2, page_h_mm - 12), "WARNING: steering lock exceeded at s = 12.3 m",
-                 HAlign::centre, VAlign::top, 0, std::nullopt},
-            "warning");
+  paper.add(
+      Text{Vec2(page_w_mm / 2, page_h_mm - 12), "WARNING: steering lock exceeded at s = 12.3 m",
+           HAlign::centre, VAlign::top, 0, std::nullopt},
+      "warning");
   return s;
 }
 

@@ -19,7 +19,9 @@ namespace {
 
 const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
 
-Style style_named(const std::string& name) { return read_style(find_style(name, styles_dir)); }
+Style style_named(const std::string& name) {
+  return read_style(find_style(name, styles_dir));
+}
 
 PageSetup page_of(const std::string& paper, Orientation o) {
   return PageSetup{parse_paper(paper), o, {}};
@@ -69,15 +71,19 @@ TEST_CASE("render.pdf.page_size_equals_paper") {
   require_tool("pdfinfo");
   TempDir dir("pdfsize");
   const Style style = style_named("aashto");
-  for (auto [paper, o] : {std::pair{"A4", Orientation::portrait}, {"A3", Orientation::landscape},
-                          {"A0", Orientation::portrait}, {"ANSI D", Orientation::landscape},
-                          {"letter", Orientation::portrait}, {"tabloid", Orientation::landscape}}) {
+  for (auto [paper, o] : {std::pair{"A4", Orientation::portrait},
+                          {"A3", Orientation::landscape},
+                          {"A0", Orientation::portrait},
+                          {"ANSI D", Orientation::landscape},
+                          {"letter", Orientation::portrait},
+                          {"tabloid", Orientation::landscape}}) {
     INFO(paper);
     const PageSetup page = page_of(paper, o);
     const Scene scene = demo_scene(page.width_mm(), page.height_mm());
     const std::string path = dir.file("page.pdf");
-    render(scene, style, page, place_centred(world_bounds(scene), Scale::metric(200), page.drawable()),
-           Format::pdf, path);
+    render(scene, style, page,
+           place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::pdf,
+           path);
     const auto [w, h] = pdf_page_mm(path);
     CHECK(w == Approx(page.width_mm()).margin(0.01));
     CHECK(h == Approx(page.height_mm()).margin(0.01));
@@ -93,14 +99,15 @@ TEST_CASE("render.svg.rsvg_convert_renders_it_at_paper_size") {
     INFO(name);
     const std::string svg = dir.file(std::string(name) + ".svg");
     render(scene, style_named(name), page,
-           place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::svg, svg);
+           place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::svg,
+           svg);
     const std::string text = read_bytes(svg);
     CHECK_THAT(text, Contains("width=\"297mm\""));
     CHECK_THAT(text, Contains("height=\"210mm\""));
     CHECK_THAT(text, Contains("viewBox=\"0 0 297 210\""));
     // 96 px per inch: 297 mm -> 1122.5 px.
-    const Run r = run("rsvg-convert --dpi-x 96 --dpi-y 96 -o '" + dir.file("out.png") + "' '" +
-                      svg + "'");
+    const Run r =
+        run("rsvg-convert --dpi-x 96 --dpi-y 96 -o '" + dir.file("out.png") + "' '" + svg + "'");
     CHECK(r.exit_code == 0);
     const auto [w, h] = png_size(read_bytes(dir.file("out.png")));
     CHECK(std::abs(w - 297 / 25.4 * 96) <= 1);
@@ -125,12 +132,12 @@ TEST_CASE("render.png.pixel_size_is_paper_times_dpi") {
 
 TEST_CASE("render.png.dpi_outside_range_is_an_input_error") {
   const PageSetup a4 = page_of("A4", Orientation::portrait);
-  CHECK_THROWS_WITH(validate_dpi(29.9, a4, "--dpi"), Contains("option '--dpi'") && Contains("[30, 1200]"));
+  CHECK_THROWS_WITH(validate_dpi(29.9, a4, "--dpi"),
+                    Contains("option '--dpi'") && Contains("[30, 1200]"));
   CHECK_THROWS_WITH(validate_dpi(1201, a4), Contains("[30, 1200]"));
   CHECK_THROWS_AS(validate_dpi(std::nan(""), a4), offtrack::io::InputError);
   CHECK_NOTHROW(validate_dpi(1200, a4));
-  CHECK_THROWS_WITH(validate_dpi(1200, page_of("A0", Orientation::portrait)),
-                    Contains("32767"));
+  CHECK_THROWS_WITH(validate_dpi(1200, page_of("A0", Orientation::portrait)), Contains("32767"));
   RenderOptions opt;
   opt.dpi = 10;
   CHECK_THROWS_AS(render_to_memory(Scene{}, default_style(), a4, Placement{}, Format::png, opt),
@@ -140,7 +147,7 @@ TEST_CASE("render.png.dpi_outside_range_is_an_input_error") {
 TEST_CASE("render.svg.measured_distance_equals_world_length_over_scale") {
   // A 10 m line at 1:500 is 20 mm on paper; the SVG's user unit is the mm.
   Scene scene;
-  scene.layer("l").add(Polyline{{Vec2(3, 7), Vec2(13, 7)}}, "curve");       // 10 m east
+  scene.layer("l").add(Polyline{{Vec2(3, 7), Vec2(13, 7)}}, "curve");         // 10 m east
   scene.layer("l").add(Polyline{{Vec2(3, 7), Vec2(3 + 6, 7 + 8)}}, "curve");  // 10 m slanted
   const PageSetup page = page_of("A4", Orientation::portrait);
   Placement pl;
@@ -149,11 +156,13 @@ TEST_CASE("render.svg.measured_distance_equals_world_length_over_scale") {
   pl.paper_origin = Vec2(50, 100);
   const std::string svg = render_to_memory(scene, measuring_style(), page, pl, Format::svg);
   // Cairo writes each stroke as <path ... d="M x y L x y " ... transform="matrix(...)"/>.
-  const std::regex path_re(R"re(<path[^>]*d="M ([-0-9.]+) ([-0-9.]+) L ([-0-9.]+) ([-0-9.]+) "[^>]*>)re");
-  const std::regex matrix_re(R"re(transform="matrix\(([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+)\)")re");
+  const std::regex path_re(
+      R"re(<path[^>]*d="M ([-0-9.]+) ([-0-9.]+) L ([-0-9.]+) ([-0-9.]+) "[^>]*>)re");
+  const std::regex matrix_re(
+      R"re(transform="matrix\(([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+),([-0-9.]+)\)")re");
   std::vector<std::pair<Vec2, Vec2>> lines;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re);
+       it != std::sregex_iterator(); ++it) {
     const std::smatch& m = *it;
     Vec2 a(std::stod(m[1]), std::stod(m[2])), b(std::stod(m[3]), std::stod(m[4]));
     const std::string tag = m[0];
@@ -201,8 +210,8 @@ TEST_CASE("render.pdf.measured_distance_equals_world_length_over_scale") {
   const int x0 = static_cast<int>(40 * px_per_mm), y0 = static_cast<int>((297 - 110) * px_per_mm);
   const int cw = static_cast<int>(40 * px_per_mm), ch = static_cast<int>(16 * px_per_mm);
   const Run r = run("pdftoppm -r 1200 -gray -x " + std::to_string(x0) + " -y " +
-                    std::to_string(y0) + " -W " + std::to_string(cw) + " -H " +
-                    std::to_string(ch) + " '" + pdf + "' '" + dir.file("crop") + "'");
+                    std::to_string(y0) + " -W " + std::to_string(cw) + " -H " + std::to_string(ch) +
+                    " '" + pdf + "' '" + dir.file("crop") + "'");
   REQUIRE(r.exit_code == 0);
   std::string pgm;
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
@@ -266,6 +275,7 @@ TEST_CASE("render.pdf.dates_and_metadata_are_fixed") {
 }
 
 TEST_CASE("render.png.overlay_style_is_transparent") {
+  require_tool("python3");
   TempDir dir("alpha");
   const PageSetup page = page_of("A4", Orientation::landscape);
   const Scene scene = demo_scene(page.width_mm(), page.height_mm());
@@ -308,7 +318,8 @@ TEST_CASE("render.scene.invalid_items_are_named") {
   Scene s;
   s.layer("paths").add(Polyline{{Vec2(0, 0), Vec2(1, 1)}}, "curve");
   s.layer("paths").add(Circle{Vec2(0, 0), -1}, "circle");
-  CHECK_THROWS_WITH(validate(s, default_style()), Contains("layer 'paths' item 1") && Contains("radius"));
+  CHECK_THROWS_WITH(validate(s, default_style()),
+                    Contains("layer 'paths' item 1") && Contains("radius"));
   Scene n;
   n.layer("p").add(Polyline{{Vec2(0, 0), Vec2(std::nan(""), 1)}}, "curve");
   CHECK_THROWS_WITH(render_to_memory(n, default_style(), page, Placement{}, Format::svg),
@@ -330,9 +341,12 @@ TEST_CASE("render.demo.sheets_for_looking_at") {
     const std::string png = render_to_memory(scene, style_named(name), page, pl, Format::png, opt);
     CHECK(png.size() > 1000);
     if (out) {
-      render(scene, style_named(name), page, pl, Format::png, std::string(out) + "/" + name + ".png", opt);
-      render(scene, style_named(name), page, pl, Format::pdf, std::string(out) + "/" + name + ".pdf");
-      render(scene, style_named(name), page, pl, Format::svg, std::string(out) + "/" + name + ".svg");
+      render(scene, style_named(name), page, pl, Format::png,
+             std::string(out) + "/" + name + ".png", opt);
+      render(scene, style_named(name), page, pl, Format::pdf,
+             std::string(out) + "/" + name + ".pdf");
+      render(scene, style_named(name), page, pl, Format::svg,
+             std::string(out) + "/" + name + ".svg");
     }
   }
 }

@@ -82,6 +82,7 @@ CASES = [
     ("car_gentle_reverse.csv", "cases/car.vehicle.toml", "cases/car_gentle_reverse.path.toml"),
     ("car_trailer_reverse.csv", "cases/car_trailer.vehicle.toml", "cases/trailer_reverse.path.toml"),
     ("tractrix.csv", "cases/tractrix.vehicle.toml", "cases/tractrix.path.toml"),
+    ("bench_table1_180.csv", "cases/sayers_tractor_semi.vehicle.toml", "cases/sayers_180.path.toml"),
 ]
 
 SETTINGS = {

@@ -1,0 +1,53 @@
+// offtrack — the command line. Thin: each subcommand wires io readers, the geom engine and io
+// writers together (one file per subcommand, see commands.hpp). Exit codes: 0 ok, 1 a requested
+// check failed, 2 bad input or usage (CLI11's parse errors included), 3 internal error.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "io/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace offtrack::cli;
+  CLI::App app{"Vehicle offtracking: swept paths of trucks for road design.", "offtrack"};
+  app.set_version_flag("--version", std::string("offtrack ") + OFFTRACK_VERSION);
+  app.require_subcommand(1);
+  app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
+    return fmt::format("offtrack: error: {}\nRun '{} --help' for more information.\n", e.what(),
+                       failed ? failed->get_name() : "offtrack");
+  });
+
+  const std::vector<Command> commands = add_all(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version arrive here with exit code 0; every real parse error is usage (2),
+    // not CLI11's own codes (105, 106, ...).
+    return app.exit(e) == 0 ? exit_ok : exit_bad_input;
+  }
+
+  try {
+    for (const Command& c : commands)
+      if (c.app->parsed()) return c.run();
+    fmt::print(stderr, "offtrack: internal error: no subcommand ran\n");
+    return exit_internal;
+  } catch (const offtrack::io::InputError& e) {
+    fmt::print(stderr, "offtrack: error: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::invalid_argument& e) {
+    // The engine validates its arguments; what reaches here is still bad input.
+    fmt::print(stderr, "offtrack: error: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "offtrack: internal error: {}\n", e.what());
+    return exit_internal;
+  } catch (...) {
+    fmt::print(stderr, "offtrack: internal error: unknown exception\n");
+    return exit_internal;
+  }
+}

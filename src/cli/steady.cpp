@@ -1,0 +1,125 @@
+// offtrack steady — steady-state radii of every axle and hitch when the lead point runs round a
+// circle of radius R (Sayers 1986 eqs. 1-3 with hitch offsets; geom/steady.hpp).
+//
+// R (`--radius`) and all printed lengths are in `--units` (default: the vehicle file's). An
+// infeasible radius (some unit cannot reach a steady state) is a result, exit 0, unless `--strict`
+// asks for it to fail (exit 1).
+#include <fmt/format.h>
+
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "geom/steady.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_writer.hpp"
+#include "io/number.hpp"
+#include "io/vehicle_file.hpp"
+
+namespace offtrack::cli {
+
+namespace {
+
+struct SteadyOptions {
+  std::string vehicle, units, output = "-";
+  double radius = 0;
+  bool json = false, strict = false;
+};
+
+std::vector<double> scaled(const std::vector<double>& xs, double to_m) {
+  std::vector<double> out;
+  for (double x : xs) out.push_back(x / to_m);
+  return out;
+}
+
+void write_json(std::ostream& os, const SteadyOptions& o, const geom::SteadyState& st,
+                io::Units units) {
+  const double to_m = io::metres_per(units);
+  io::JsonWriter w(os);
+  w.begin_object();
+  w.key("vehicle");
+  w.value(o.vehicle);
+  w.key("units");
+  w.value(io::name(units));
+  w.key("radius");
+  w.value(st.radius / to_m);
+  w.key("axle_radii");
+  w.array(scaled(st.axle_radii, to_m));
+  w.key("hitch_radii");
+  w.array(scaled(st.hitch_radii, to_m));
+  w.key("offtracking");
+  if (st.feasible)
+    w.value(st.offtracking / to_m);
+  else
+    w.null();
+  w.key("feasible");
+  w.value(st.feasible);
+  if (!st.feasible) {
+    w.key("reason");
+    w.value(st.reason);
+  }
+  w.end_object();
+  w.finish();
+}
+
+void write_table(std::ostream& os, const geom::Vehicle& v, const geom::SteadyState& st,
+                 io::Units units) {
+  const double to_m = io::metres_per(units);
+  const std::string u(io::name(units));
+  os << fmt::format("vehicle: {}\nlead-point radius: {} {}\n\n", v.name,
+                    io::format_number(st.radius / to_m), u);
+  os << fmt::format("{:<4} {:<24} {:>22} {:>22}\n", "unit", "name", "axle radius (" + u + ")",
+                    "hitch radius (" + u + ")");
+  for (std::size_t j = 0; j < v.size(); ++j) {
+    const std::string axle =
+        j < st.axle_radii.size() ? io::format_number(st.axle_radii[j] / to_m) : "-";
+    const std::string hitch =
+        j < st.hitch_radii.size() ? io::format_number(st.hitch_radii[j] / to_m) : "-";
+    os << fmt::format("{:<4} {:<24} {:>22} {:>22}\n", j + 1, v.units[j].name, axle,
+                      j + 1 < v.size() ? hitch : "");
+  }
+  if (st.feasible)
+    os << fmt::format("\nofftracking: {} {}\n", io::format_number(st.offtracking / to_m), u);
+  else
+    os << fmt::format("\ninfeasible: {}\n", st.reason);
+}
+
+int run(const SteadyOptions& o) {
+  const io::VehicleFile vf = io::read_vehicle(o.vehicle);
+  const io::Units units = choose_units(o.units, vf.units);
+  const double radius = require_positive(o.radius, "--radius", "length");
+  io::AtomicOutput out(o.output, {o.vehicle});
+  const geom::SteadyState st = geom::steady_state(vf.vehicle, radius * io::metres_per(units));
+  if (o.json)
+    write_json(out.stream(), o, st, units);
+  else
+    write_table(out.stream(), vf.vehicle, st, units);
+  out.commit();
+  if (!st.feasible) {
+    warn(st.reason);
+    if (o.strict) return exit_check_failed;
+  }
+  return exit_ok;
+}
+
+Command add_steady(CLI::App& parent) {
+  auto o = std::make_shared<SteadyOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "steady", "Steady-state radii of every axle and hitch on a circle of radius R.");
+  app->add_option("--vehicle", o->vehicle, "vehicle file (TOML)")->required();
+  app->add_option("--radius", o->radius, "lead-point (front-axle centre) radius R, in --units")
+      ->required();
+  app->add_option("--units", o->units, "length unit, m or ft (default: the vehicle file's)")
+      ->check(CLI::IsMember({"m", "ft"}));
+  app->add_flag("--json", o->json, "print JSON instead of a table");
+  app->add_flag("--strict", o->strict, "exit 1 when the radius is infeasible");
+  app->add_option("-o,--output", o->output, "output file ('-' or absent: standard output)");
+  return {app, [o] { return run(*o); }};
+}
+
+const Registration registration{20, add_steady};
+
+}  // namespace
+
+}  // namespace offtrack::cli

@@ -1,0 +1,143 @@
+#include "io/path_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "geom/vec.hpp"
+#include "io/toml_reader.hpp"
+
+namespace offtrack::io {
+
+namespace {
+
+const std::vector<std::string> kinds = {"straight", "arc", "spiral"};
+
+bool read_turn(const Table& t) {
+  return t.choice("turn", {"left", "right"}) == "left";
+}
+
+double read_radius_end(const Table& t, std::string_view key, double to_m) {
+  const double r = t.number(key);
+  if (std::isinf(r) && r > 0) return r;
+  if (!(std::isfinite(r) && r > 0))
+    throw t.error(key, fmt::format("must be a positive length or inf (got {})", r),
+                  "inf means a straight end");
+  return r * to_m;
+}
+
+geom::Segment read_segment(const Table& t, double to_m) {
+  // An unknown key first: `curve = ...` is a misspelt kind, not a missing one.
+  t.only({"straight", "arc", "spiral", "reverse"});
+  std::vector<std::string> present;
+  for (const auto& k : kinds)
+    if (t.has(k)) present.push_back(k);
+  const bool reverse = t.optional_boolean("reverse").value_or(false);
+  if (present.empty())
+    throw InputError(t.location(), t.key_path(), "a segment needs one of straight, arc, spiral");
+  if (present.size() > 1)
+    throw t.error(present[1],
+                  fmt::format("a segment holds exactly one of straight, arc, spiral "
+                              "(this one has both {} and {})",
+                              present[0], present[1]),
+                  "put each in its own [[segment]]");
+  const std::string& kind = present[0];
+  if (kind == "straight")
+    return geom::make_straight(t.positive("straight", "length") * to_m, reverse);
+  const Table body = t.table(kind);
+  if (kind == "arc") {
+    body.only({"radius", "angle_deg", "turn"});
+    const double radius = body.positive("radius", "length") * to_m;
+    const double angle = body.number("angle_deg");
+    if (!(angle > 0 && angle <= max_arc_angle_deg))
+      throw body.error("angle_deg",
+                       fmt::format("must be an angle in degrees with 0 < x <= {} (got {})",
+                                   max_arc_angle_deg, angle),
+                       "the turn direction is given by `turn`, not by the sign");
+    const bool left = read_turn(body);
+    body.finish();
+    return geom::make_arc(radius, geom::rad(angle), left, reverse);
+  }
+  body.only({"length", "radius_from", "radius_to", "turn"});
+  const double length = body.positive("length", "length") * to_m;
+  const double r0 = read_radius_end(body, "radius_from", to_m);
+  const double r1 = read_radius_end(body, "radius_to", to_m);
+  if (std::isinf(r0) && std::isinf(r1))
+    throw body.error("radius_to", "radius_from and radius_to are both inf",
+                     "that is a straight; use `straight = LENGTH`");
+  if (r0 == r1)
+    throw body.error("radius_to", "radius_from and radius_to are equal",
+                     "a spiral of constant radius is an arc; use `arc = {...}`");
+  const bool left = read_turn(body);
+  body.finish();
+  return geom::make_spiral(length, r0, r1, left, reverse);
+}
+
+PathFile read(const Table& root) {
+  root.only({"units", "start", "segment"});
+  PathFile out;
+  out.units = *parse_units(root.choice("units", {"m", "ft"}));
+  const double to_m = metres_per(out.units);
+  const Table start = root.table("start");
+  start.only({"x", "y", "heading_deg", "unit_headings_deg"});
+  geom::Pose pose;
+  pose.position =
+      geom::Vec2(start.finite("x", "length") * to_m, start.finite("y", "length") * to_m);
+  pose.heading = geom::rad(start.finite("heading_deg", "angle in degrees"));
+  if (auto headings = start.optional_numbers("unit_headings_deg")) {
+    out.unit_headings_where = start.location("unit_headings_deg");
+    for (std::size_t i = 0; i < headings->size(); ++i) {
+      const double h = (*headings)[i];
+      if (!std::isfinite(h))
+        throw InputError(out.unit_headings_where,
+                         fmt::format("{}[{}]", start.path_of("unit_headings_deg"), i + 1),
+                         fmt::format("must be a finite angle in degrees (got {})", h));
+      out.unit_headings.push_back(geom::rad(h));
+    }
+    if (out.unit_headings.empty())
+      throw start.error("unit_headings_deg", "must list one heading per unit (got none)",
+                        "leave the key out to align every unit with heading_deg");
+  }
+  start.finish();
+  if (!root.has("segment")) throw root.error("segment", "a path needs at least one [[segment]]");
+  const std::vector<Table> tables = root.array_of_tables("segment");
+  root.finish();
+  std::vector<geom::Segment> segments;
+  double total = 0;
+  for (const Table& t : tables) {
+    segments.push_back(read_segment(t, to_m));
+    total += segments.back().length;
+  }
+  if (!(std::isfinite(total) && total > 0))
+    throw root.error("segment", fmt::format("the path's total length must be positive and finite "
+                                            "(got {} m)",
+                                            total));
+  try {
+    out.path = geom::Path(pose, std::move(segments));
+  } catch (const std::invalid_argument& e) {
+    // The checks above should catch everything; this is the engine's backstop.
+    throw InputError(root.location(), "", e.what());
+  }
+  return out;
+}
+
+}  // namespace
+
+PathFile read_path(const std::string& path) {
+  return read(parse_file(path));
+}
+
+PathFile read_path_string(std::string_view text, const std::string& name) {
+  return read(parse_string(text, name));
+}
+
+void check_against(const PathFile& path, const geom::Vehicle& vehicle) {
+  if (path.unit_headings.empty() || path.unit_headings.size() == vehicle.size()) return;
+  throw InputError(path.unit_headings_where, "start.unit_headings_deg",
+                   fmt::format("gives {} heading(s) but vehicle '{}' has {} unit(s)",
+                               path.unit_headings.size(), vehicle.name, vehicle.size()),
+                   "give one heading per unit, lead unit first");
+}
+
+}  // namespace offtrack::io

@@ -1,0 +1,53 @@
+// Reading a path file (TOML; keys documented in templates/README.md): the lead point's path.
+//
+//   units = "m" | "ft"                       required: the unit of every length in the file
+//   start = { x, y, heading_deg }            required; x east, y north (file units); heading in
+//                                            degrees CCW from +x (east), any finite value
+//   start.unit_headings_deg = [...]          optional: initial heading of every unit (degrees,
+//                                            finite), one per unit; default: all along heading_deg
+//   [[segment]]                              one per segment, in driving order; at least one
+//     straight = LENGTH                      LENGTH > 0
+//     arc = { radius, angle_deg, turn }      radius > 0; 0 < angle_deg <= 3600 (ten turns);
+//                                            turn = "left" | "right" (side of the centre)
+//     spiral = { length, radius_from,        length > 0; radii > 0 or inf (a straight end), not
+//                radius_to, turn }           equal (equal radii: use an arc), not both inf
+//     reverse = true | false                 optional (default false): driven backwards; `turn`
+//                                            still names the side of the vehicle, as the driver
+//                                            sees it
+//   Exactly one of straight / arc / spiral per segment.
+//
+// Lengths are converted to metres (1 ft = 0.3048 m exactly), angles to radians. Every error is an
+// InputError naming file, line, column and key.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geom/path.hpp"
+#include "geom/vehicle.hpp"
+#include "io/error.hpp"
+#include "io/units.hpp"
+
+namespace offtrack::io {
+
+/// Largest |angle_deg| of one arc segment (ten full turns).
+inline constexpr double max_arc_angle_deg = 3600.0;
+
+struct PathFile {
+  geom::Path path;                    ///< SI
+  Units units = Units::m;             ///< the file's length unit
+  std::vector<double> unit_headings;  ///< radians CCW; empty when the file gives none
+  Location unit_headings_where;       ///< where `start.unit_headings_deg` is (for later checks)
+};
+
+/// Reads and validates the path file at `path`. Throws InputError.
+PathFile read_path(const std::string& path);
+/// The same for TOML text in memory; `name` stands for the file in messages.
+PathFile read_path_string(std::string_view text, const std::string& name);
+
+/// Throws InputError (located at `start.unit_headings_deg`) unless the path's initial unit
+/// headings are absent or number exactly vehicle.size().
+void check_against(const PathFile& path, const geom::Vehicle& vehicle);
+
+}  // namespace offtrack::io

@@ -1,0 +1,325 @@
+#include "io/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace offtrack::io {
+
+/// A parsed document: the file name used in messages and the root table.
+class Document {
+ public:
+  Document(std::string file_name, toml::table table)
+      : file(std::move(file_name)), root(std::move(table)) {}
+  std::string file;
+  toml::table root;
+};
+
+namespace {
+
+Location location_of(const std::string& file, const toml::source_region& region) {
+  // The document root has no source position of its own; point at its start.
+  if (region.begin.line == 0) return {file, 1, 1};
+  return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
+  }
+}
+
+/// Optimal-string-alignment distance (insertions, deletions, substitutions, transpositions),
+/// case-insensitive.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+}  // namespace
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  std::string best;
+  std::size_t best_distance = limit + 1;
+  for (const auto& candidate : candidates) {
+    const std::size_t dist = edit_distance(word, candidate);
+    if (dist < best_distance) {
+      best_distance = dist;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+Table::Table(std::shared_ptr<const Document> doc, const toml::table* table, std::string key_path)
+    : doc_(std::move(doc)), table_(table), key_path_(std::move(key_path)) {}
+
+const std::string& Table::file() const {
+  return doc_->file;
+}
+
+Location Table::location() const {
+  return location_of(doc_->file, table_->source());
+}
+
+std::string Table::path_of(std::string_view key) const {
+  return key_path_.empty() ? std::string(key) : key_path_ + "." + std::string(key);
+}
+
+Location Table::location(std::string_view key) const {
+  if (const toml::node* n = table_->get(key)) return location_of(doc_->file, n->source());
+  return location();
+}
+
+InputError Table::error(std::string_view key, std::string message, std::string hint) const {
+  return InputError(location(key), path_of(key), std::move(message), std::move(hint));
+}
+
+const toml::node* Table::node(std::string_view key) const {
+  used_.emplace(key);
+  return table_->get(key);
+}
+
+void Table::allow(std::string_view key) const {
+  used_.emplace(key);
+}
+
+void Table::only(std::initializer_list<std::string_view> keys) const {
+  for (const auto key : keys) allow(key);
+  finish();
+}
+
+bool Table::has(std::string_view key) const {
+  return node(key) != nullptr;
+}
+
+namespace {
+
+[[noreturn]] void wrong_type(const Table& t, std::string_view key, const toml::node& n,
+                             std::string_view expected) {
+  throw t.error(key, fmt::format("expected {}, got {}", expected, type_name(n)));
+}
+
+[[noreturn]] void missing(const Table& t, std::string_view key) {
+  throw t.error(key, "missing required key");
+}
+
+std::optional<double> as_number(const toml::node& n) {
+  if (const auto* f = n.as_floating_point()) return f->get();
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> Table::optional_string(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (const auto* s = n->as_string()) return s->get();
+  wrong_type(*this, key, *n, "a string");
+}
+
+std::optional<double> Table::optional_number(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (auto x = as_number(*n)) return x;
+  wrong_type(*this, key, *n, "a number");
+}
+
+std::optional<bool> Table::optional_boolean(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (const auto* b = n->as_boolean()) return b->get();
+  wrong_type(*this, key, *n, "a boolean (true or false)");
+}
+
+std::optional<Table> Table::optional_table(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (const auto* t = n->as_table()) return Table(doc_, t, path_of(key));
+  wrong_type(*this, key, *n, "a table");
+}
+
+std::optional<std::vector<double>> Table::optional_numbers(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const auto* arr = n->as_array();
+  if (!arr) wrong_type(*this, key, *n, "an array of numbers");
+  std::vector<double> out;
+  out.reserve(arr->size());
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& element = *arr->get(i);
+    auto x = as_number(element);
+    if (!x) {
+      throw InputError(location_of(doc_->file, element.source()),
+                       fmt::format("{}[{}]", path_of(key), i + 1),
+                       fmt::format("expected a number, got {}", type_name(element)));
+    }
+    out.push_back(*x);
+  }
+  return out;
+}
+
+std::string Table::string(std::string_view key) const {
+  if (auto v = optional_string(key)) return *v;
+  missing(*this, key);
+}
+
+double Table::number(std::string_view key) const {
+  if (auto v = optional_number(key)) return *v;
+  missing(*this, key);
+}
+
+bool Table::boolean(std::string_view key) const {
+  if (auto v = optional_boolean(key)) return *v;
+  missing(*this, key);
+}
+
+Table Table::table(std::string_view key) const {
+  if (auto v = optional_table(key)) return *v;
+  missing(*this, key);
+}
+
+std::vector<double> Table::numbers(std::string_view key) const {
+  if (auto v = optional_numbers(key)) return *v;
+  missing(*this, key);
+}
+
+std::vector<Table> Table::array_of_tables(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) missing(*this, key);
+  const auto* arr = n->as_array();
+  if (!arr || !arr->is_array_of_tables())
+    wrong_type(*this, key, *n, fmt::format("an array of tables ([[{}]])", key));
+  std::vector<Table> out;
+  for (std::size_t i = 0; i < arr->size(); ++i)
+    out.emplace_back(doc_, arr->get(i)->as_table(), fmt::format("{}[{}]", path_of(key), i + 1));
+  return out;
+}
+
+double Table::positive(std::string_view key, std::string_view what) const {
+  const double x = number(key);
+  if (!(std::isfinite(x) && x > 0))
+    throw error(key, fmt::format("must be a positive, finite {} (got {})", what, x));
+  return x;
+}
+
+double Table::finite(std::string_view key, std::string_view what) const {
+  const double x = number(key);
+  if (!std::isfinite(x)) throw error(key, fmt::format("must be a finite {} (got {})", what, x));
+  return x;
+}
+
+double Table::in_range(std::string_view key, double lo, double hi) const {
+  const double x = number(key);
+  if (!(x >= lo && x <= hi))
+    throw error(key, fmt::format("must be in [{}, {}] (got {})", lo, hi, x));
+  return x;
+}
+
+std::string Table::choice(std::string_view key, const std::vector<std::string>& choices) const {
+  const std::string value = string(key);
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  std::vector<std::string> quoted;
+  for (const auto& c : choices) quoted.push_back(fmt::format("\"{}\"", c));
+  const std::string near = closest_match(value, choices);
+  throw error(key, fmt::format("must be one of {} (got \"{}\"){}", join(quoted), value,
+                               near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
+}
+
+void Table::finish() const {
+  const toml::key* first = nullptr;
+  for (auto&& [k, v] : *table_) {
+    if (used_.contains(k.str())) continue;
+    const auto& a = k.source().begin;
+    if (!first || a.line < first->source().begin.line ||
+        (a.line == first->source().begin.line && a.column < first->source().begin.column))
+      first = &k;
+  }
+  if (!first) return;
+  const std::vector<std::string> known(used_.begin(), used_.end());
+  const std::string near = closest_match(first->str(), known);
+  std::string message = fmt::format("unknown key '{}'", path_of(first->str()));
+  std::string hint;
+  if (!near.empty())
+    message += fmt::format(" (did you mean '{}'?)", near);
+  else if (!known.empty())
+    hint = "known keys here: " + join(known);
+  throw InputError(location_of(doc_->file, first->source()), "", message, hint);
+}
+
+Table parse_string(std::string_view text, const std::string& name) {
+  try {
+    auto doc = std::make_shared<Document>(name, toml::parse(text, name));
+    return Table(doc, &doc->root, "");
+  } catch (const toml::parse_error& e) {
+    throw InputError(location_of(name, e.source()), "",
+                     fmt::format("TOML syntax error: {}", e.description()));
+  }
+}
+
+Table parse_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "", fmt::format("cannot open file ({})", std::strerror(EISDIR)));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    throw InputError({path, 0, 0}, "", fmt::format("cannot open file ({})", std::strerror(err)));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError({path, 0, 0}, "", "cannot read file");
+  return parse_string(text.str(), path);
+}
+
+}  // namespace offtrack::io

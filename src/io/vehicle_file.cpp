@@ -1,0 +1,93 @@
+#include "io/vehicle_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "geom/vec.hpp"
+#include "io/toml_reader.hpp"
+
+namespace offtrack::io {
+
+namespace {
+
+Units read_units(const Table& t) {
+  return *parse_units(t.choice("units", {"m", "ft"}));
+}
+
+geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, double to_m) {
+  t.only({"name", "wheelbase", "hitch", "width", "front_overhang", "length", "track", "axles",
+          "max_steer_deg", "max_articulation_deg"});
+  geom::Unit u;
+  u.name = t.optional_string("name").value_or(fmt::format("unit {}", index + 1));
+  u.wheelbase = t.positive("wheelbase", "length") * to_m;
+  u.hitch = t.has("hitch") ? t.finite("hitch", "length") * to_m : 0.0;
+  u.width = t.positive("width", "length") * to_m;
+  u.front_overhang = t.finite("front_overhang", "length") * to_m;
+  u.length = t.positive("length", "length") * to_m;
+  u.track = t.positive("track", "length") * to_m;
+  if (auto axles = t.optional_numbers("axles")) {
+    for (std::size_t i = 0; i < axles->size(); ++i) {
+      const double x = (*axles)[i];
+      if (!(std::isfinite(x) && x >= 0)) {
+        throw InputError(t.location("axles"), fmt::format("{}[{}]", t.path_of("axles"), i + 1),
+                         fmt::format("must be a finite, non-negative length (got {})", x),
+                         "axle positions are measured backwards from the unit's front point");
+      }
+      u.axles.push_back(x * to_m);
+    }
+  }
+  if (auto steer = t.optional_number("max_steer_deg")) {
+    if (index != 0) throw t.error("max_steer_deg", "allowed only on the first (steered) unit");
+    if (!(*steer > 0 && *steer < 90))
+      throw t.error("max_steer_deg",
+                    fmt::format("must be an angle in degrees with 0 < x < 90 (got {})", *steer));
+    u.max_steer = geom::rad(*steer);
+  }
+  if (auto art = t.optional_number("max_articulation_deg")) {
+    if (index + 1 == count)
+      throw t.error("max_articulation_deg", "not allowed on the last unit (it has no coupling)",
+                    "the limit of a coupling belongs to the unit ahead of it");
+    if (!(*art > 0 && *art <= 180))
+      throw t.error("max_articulation_deg",
+                    fmt::format("must be an angle in degrees with 0 < x <= 180 (got {})", *art));
+    u.max_articulation = geom::rad(*art);
+  }
+  t.finish();
+  return u;
+}
+
+VehicleFile read(const Table& root) {
+  root.only({"name", "units", "source", "notes", "unit"});
+  VehicleFile out;
+  out.vehicle.name = root.string("name");
+  out.units = read_units(root);
+  out.vehicle.source = root.string("source");
+  out.notes = root.optional_string("notes").value_or("");
+  if (!root.has("unit")) throw root.error("unit", "a vehicle needs at least one [[unit]]");
+  const std::vector<Table> units = root.array_of_tables("unit");
+  root.finish();
+  const double to_m = metres_per(out.units);
+  for (std::size_t i = 0; i < units.size(); ++i)
+    out.vehicle.units.push_back(read_unit(units[i], i, units.size(), to_m));
+  try {
+    geom::validate(out.vehicle);
+  } catch (const std::invalid_argument& e) {
+    // The checks above should catch everything; this is the engine's backstop.
+    throw InputError(root.location(), "", e.what());
+  }
+  return out;
+}
+
+}  // namespace
+
+VehicleFile read_vehicle(const std::string& path) {
+  return read(parse_file(path));
+}
+
+VehicleFile read_vehicle_string(std::string_view text, const std::string& name) {
+  return read(parse_string(text, name));
+}
+
+}  // namespace offtrack::io

@@ -1,0 +1,141 @@
+#include "render/render.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include "render/atomic_file.hpp"
+#include "render/cairo_backend.hpp"
+
+namespace offtrack::render {
+
+Format format_for_path(const std::string& path, const std::string& key) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  std::string ext;
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash))
+    for (char c : path.substr(dot + 1))
+      ext += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "pdf") return Format::pdf;
+  if (ext == "svg") return Format::svg;
+  if (ext == "png") return Format::png;
+  throw io::InputError({}, key, fmt::format("cannot tell the output format of \"{}\"", path),
+                       "name the file .pdf, .svg or .png");
+}
+
+void validate_dpi(double dpi, const PageSetup& page, const std::string& key) {
+  if (!(dpi >= min_dpi && dpi <= max_dpi))
+    throw io::InputError({}, key,
+                         fmt::format("DPI must be in [{}, {}] (got {})", min_dpi, max_dpi, dpi));
+  const int wpx = detail::png_pixels(page.width_mm(), dpi);
+  const int hpx = detail::png_pixels(page.height_mm(), dpi);
+  if (wpx > max_png_pixels || hpx > max_png_pixels)
+    throw io::InputError({}, key,
+                         fmt::format("{} at {} dpi is {} x {} pixels, more than {} per side",
+                                     page.paper.name, dpi, wpx, hpx, max_png_pixels),
+                         "lower the DPI or use PDF/SVG");
+}
+
+namespace {
+
+struct Checker {
+  const std::string& where;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::invalid_argument(fmt::format("scene: {}: {}", where, what));
+  }
+  void point(const Vec2& p) const {
+    if (!(std::isfinite(p.x()) && std::isfinite(p.y())))
+      fail(fmt::format("non-finite coordinate ({}, {})", p.x(), p.y()));
+  }
+  void positive(double x, const char* what) const {
+    if (!(std::isfinite(x) && x > 0))
+      fail(fmt::format("{} must be finite and > 0 (got {})", what, x));
+  }
+  void finite(double x, const char* what) const {
+    if (!std::isfinite(x)) fail(fmt::format("{} must be finite (got {})", what, x));
+  }
+  void rings(const std::vector<Ring>& rs) const {
+    for (const Ring& r : rs)
+      for (const Vec2& p : r) point(p);
+  }
+  void operator()(const Polyline& s) const {
+    for (const Vec2& p : s.points) point(p);
+  }
+  void operator()(const Polygon& s) const { rings(s.rings); }
+  void operator()(const Circle& s) const {
+    point(s.centre);
+    positive(s.radius, "radius");
+  }
+  void operator()(const Arc& s) const {
+    point(s.centre);
+    positive(s.radius, "radius");
+    finite(s.start, "start angle");
+    finite(s.end, "end angle");
+  }
+  void operator()(const Text& s) const {
+    point(s.anchor);
+    finite(s.rotation, "rotation");
+    if (s.size_pt) positive(*s.size_pt, "text size (pt)");
+  }
+  void operator()(const Dimension& s) const {
+    point(s.a);
+    point(s.b);
+    finite(s.offset_mm, "offset (mm)");
+  }
+  void operator()(const RadialDimension& s) const {
+    point(s.centre);
+    positive(s.radius, "radius");
+    finite(s.angle, "angle");
+  }
+  void operator()(const Hatch& s) const {
+    rings(s.rings);
+    finite(s.angle, "hatch angle");
+    positive(s.spacing_mm, "hatch spacing (mm)");
+  }
+};
+
+std::mutex& render_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
+void validate(const Scene& scene, const Style& style) {
+  for (const Layer& layer : scene.layers) {
+    for (std::size_t i = 0; i < layer.items.size(); ++i) {
+      const Item& item = layer.items[i];
+      const std::string where = fmt::format("layer '{}' item {}", layer.name, i);
+      if (style.roles.find(item.role) == style.roles.end())
+        throw std::invalid_argument(
+            fmt::format("scene: {}: unknown style role '{}'", where, item.role));
+      std::visit(Checker{where}, item.shape);
+    }
+  }
+}
+
+std::string render_to_memory(const Scene& scene, const Style& style, const PageSetup& page,
+                             const Placement& placement, Format format,
+                             const RenderOptions& options) {
+  validate(page);
+  if (format == Format::png) validate_dpi(options.dpi, page);
+  if (!(std::isfinite(placement.scale.value) && placement.scale.value > 0))
+    throw io::InputError({}, "scale",
+                         fmt::format("scale must be positive (got {})", placement.scale.label()));
+  validate(scene, style);
+  const std::lock_guard<std::mutex> lock(render_mutex());
+  return detail::draw_with_cairo(scene, style, page, placement, format, options);
+}
+
+void render(const Scene& scene, const Style& style, const PageSetup& page,
+            const Placement& placement, Format format, const std::string& path,
+            const RenderOptions& options) {
+  const std::string bytes = render_to_memory(scene, style, page, placement, format, options);
+  detail::write_file_atomically(path, bytes);
+}
+
+}  // namespace offtrack::render

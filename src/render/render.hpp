@@ -1,0 +1,73 @@
+// The renderer's public interface: a Scene, a Style, a page and a placement in; a file out.
+//
+//   render::Scene scene;                                 // world metres (scene.hpp)
+//   scene.layer("paths").add(render::Polyline{pts}, "lead_path");
+//   auto style = render::read_style(render::find_style("aashto", styles_dir));
+//   render::PageSetup page{render::parse_paper("A3"), render::Orientation::landscape, {}};
+//   auto scale = render::parse_scale("1:200");
+//   auto placement = render::place_centred(render::world_bounds(scene), scale, page.drawable());
+//   render::render(scene, style, page, placement, render::Format::pdf, "out.pdf");
+//
+// Exactness: the page is exactly the paper size (PDF in points, 1 pt = 25.4/72 mm; SVG in mm with
+// width="...mm"), and world lengths appear at exactly Placement's scale: a 10 m line at 1:500 is
+// 20 mm on the page. PNG pixels: round(mm / 25.4 * dpi) per side, the drawing at exactly dpi/25.4
+// pixels per mm from the top-left corner (the last row/column may be cut by the rounding).
+//
+// Reproducibility: identical inputs give identical bytes. Fonts come from fixed files (DejaVu, via
+// FreeType, never fontconfig); PDF dates are SOURCE_DATE_EPOCH (seconds since 1970, UTC) when set,
+// else 2000-01-01T00:00:00Z; numbers are formatted locale-independently by Cairo.
+//
+// Thread safety: renders are serialised by an internal mutex (the shared FreeType faces).
+#pragma once
+
+#include <string>
+
+#include "io/error.hpp"
+#include "render/paper.hpp"
+#include "render/scale.hpp"
+#include "render/scene.hpp"
+#include "render/style.hpp"
+
+namespace offtrack::render {
+
+enum class Format { pdf, svg, png };
+
+/// The format for a file name's extension (".pdf", ".svg", ".png", case-insensitive). Throws
+/// io::InputError at `key` naming the supported extensions otherwise.
+Format format_for_path(const std::string& path, const std::string& key = {});
+
+/// PNG resolution range, dots per inch (inclusive).
+inline constexpr double min_dpi = 30, max_dpi = 1200;
+/// Largest PNG side in pixels (Cairo's image limit).
+inline constexpr int max_png_pixels = 32767;
+
+struct RenderOptions {
+  double dpi = 150;                  ///< PNG only; [min_dpi, max_dpi]
+  std::string title;                 ///< PDF /Title (and nothing else)
+  std::string subject;               ///< PDF /Subject
+  std::string creator = "offtrack";  ///< PDF /Creator
+};
+
+/// Throws io::InputError (at `key`, e.g. "--dpi") if `dpi` is outside [min_dpi, max_dpi] or the
+/// page would exceed max_png_pixels at it.
+void validate_dpi(double dpi, const PageSetup& page, const std::string& key = "dpi");
+
+/// Renders to bytes. Throws std::invalid_argument for a scene that is not drawable (unknown role,
+/// non-finite coordinate, radius or spacing <= 0: see validate()), io::InputError for a bad page
+/// or DPI, std::runtime_error if Cairo or the fonts fail.
+std::string render_to_memory(const Scene& scene, const Style& style, const PageSetup& page,
+                             const Placement& placement, Format format,
+                             const RenderOptions& options = {});
+
+/// Renders to `path` atomically: written to a temporary file in the same directory, then renamed
+/// over `path`; on any failure nothing is left behind (an existing file at `path` is untouched).
+/// Throws io::InputError naming the path if it cannot be written, else as render_to_memory().
+void render(const Scene& scene, const Style& style, const PageSetup& page,
+            const Placement& placement, Format format, const std::string& path,
+            const RenderOptions& options = {});
+
+/// Checks that every item of `scene` can be drawn with `style`; throws std::invalid_argument
+/// naming the layer, item index and problem.
+void validate(const Scene& scene, const Style& style);
+
+}  // namespace offtrack::render

@@ -28,3 +28,15 @@ offtrack_add_test_suite(cli offtrack::io)
 if(TARGET offtrack::render)
   offtrack_add_test_suite(render offtrack::render)
 endif()
+
+# The gallery: every template sheet renders to exactly the committed PNG (byte for byte).
+file(GLOB OFFTRACK_GALLERY_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml
+     ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml)
+foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
+  get_filename_component(dir ${template} DIRECTORY)
+  get_filename_component(group ${dir} NAME)
+  get_filename_component(name ${template} NAME_WE)
+  add_test(NAME gallery.${group}.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh $<TARGET_FILE:offtrack>
+                   ${template} ${PROJECT_SOURCE_DIR}/gallery/${group}-${name}.png)
+endforeach()

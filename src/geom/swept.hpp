@@ -1,18 +1,40 @@
 // The swept path of a maneuver: the envelope (union of every body rectangle over the motion) and
 // the tracks of named points (wheels, body corners, lead point, hitches).
 //
-// Envelope: the union, over the maneuver, of each unit's body rectangle. Between consecutive
-// samples s_k, s_{k+1} each unit contributes the convex hull of its two rectangles; the union is
-// taken with Clipper (libpolyclipping) in integer coordinates of kEnvelopeScale units per metre.
-// Error bound (Hausdorff distance to the continuous swept area) <= tolerance: every body point
-// moves along a C2 curve, and over a sample interval of h metres of lead travel it deviates from
-// the chord between its end positions by at most h^2/8 * max|d^2 P/ds^2|; the sampling step is
-// chosen from the trajectory so that this stays below the tolerance (with a safety factor 2 for
-// the sampled estimate of the second derivative), and the hull of the two rectangles contains
-// every chord. Rounding to the integer grid adds at most 0.5/kEnvelopeScale m.
+// Envelope. The exact swept area S is the union over s in [0, length] of each unit's body
+// rectangle. sweep() computes it from samples s_0 = 0 < s_1 < ... < s_n = length (every path
+// segment boundary is a sample) as the union of
+//   - each unit's rectangle at s_0, and
+//   - for each unit, each sample interval and each of the four body edges, the quadrilateral
+//     swept by that edge when its two end corners move along their chords (a0, b0, b1, a1); a
+//     self-intersecting ("bow-tie") quadrilateral is split at its crossing into two triangles,
+//     so every piece is a simple counter-clockwise polygon.
+// The union is taken with Clipper (libpolyclipping) in integer coordinates of kEnvelopeScale
+// units per metre, relative to an integer-metre origin, with the non-zero fill rule.
+//
+// Error bound: the Hausdorff distance between the computed envelope and S is at most
+// SweptPath::tolerance <= SweptPathOptions::tolerance (default 5 mm). Why: a body point
+// P(s) = R_j + x e_j + y n_j deviates from the chord between its positions at s_k and s_{k+1} by
+// at most h^2/8 * max|d^2P/ds^2| over the interval (h = s_{k+1} - s_k); d^2P/ds^2 is affine in
+// (x, y), so its largest norm over a rectangle is at a corner. The samples are chosen so that
+// h^2/8 * 2 * (largest corner |d^2P/ds^2| estimated on a pilot grid) <= tolerance (safety factor 2
+// for the estimate; see swept.cpp). The pieces are exactly the area swept by the linearly
+// interpolated body (winding-number argument in swept.cpp), which lies within that chord bound of
+// S in both directions, except for a fold sliver on the inner side of a turn whose depth is the
+// sagitta of the edge point nearest the instantaneous centre: the same h^2/8 |d^2P/ds^2| bound.
+// Rounding to the integer grid adds at most 0.71 micrometres.
+//
+// NOTE: the convex hull of the rectangles at s_k and s_{k+1} is NOT used: it overshoots the
+// inner side of a turn by up to D * |dtheta| / 4 (D the body diagonal, dtheta the heading change
+// per step) — first order in h, ~0.15 m for a 16 m trailer at 0.45 m steps on a 12 m radius.
+//
+// Tracks are sampled at the same s values; the extended rectangle whose corners bound
+// |d^2P/ds^2| covers the wheels, the hitch and the front point too, so each track polyline is
+// within the same tolerance of the true path of its point.
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,10 +48,11 @@ inline constexpr double kEnvelopeScale = 1e6;
 
 using Ring = std::vector<Vec2>;  ///< closed implicitly (last point != first), metres
 
-/// A polygon with holes: outer ring counter-clockwise, holes clockwise.
+/// A polygon with holes: outer ring counter-clockwise, holes clockwise. Each ring starts at its
+/// lexicographically smallest (x, then y) vertex.
 struct PolygonWithHoles {
   Ring outer;
-  std::vector<Ring> holes;
+  std::vector<Ring> holes;  ///< sorted by area, largest first
 };
 
 enum class TrackKind {
@@ -46,38 +69,60 @@ struct Track {
   int axle = -1;         ///< wheels: index into the unit's physical axles (0 = frontmost)
   int side = 0;          ///< +1 left, -1 right (wheels and corners), 0 on the axis
   bool front = false;    ///< corners: front (true) or rear (false)
-  std::string name;      ///< e.g. "unit 1 left front wheel", "unit 2 right rear corner"
-  std::vector<double> s; ///< lead-path arc lengths of the samples, metres
+  /// e.g. "lead point", "unit 1 (tractor) left front wheel", "unit 2 (semitrailer) right wheel",
+  /// "unit 2 (trailer) left wheel, axle 3 of 4", "unit 1 (tractor) rear-right corner",
+  /// "unit 1 (tractor) hitch".
+  std::string name;
+  std::vector<double> s;     ///< lead-path arc lengths of the samples, metres
   std::vector<Vec2> points;  ///< positions, metres
 };
 
 struct SweptPathOptions {
-  double tolerance = 0.005;  ///< envelope and track error bound, metres at full scale (> 0)
+  double tolerance = 0.005;  ///< envelope and track error bound, metres at full scale (>= 1e-5)
 };
 
 struct SweptPath {
-  std::vector<PolygonWithHoles> envelope;  ///< the swept area, metres
+  std::vector<PolygonWithHoles> envelope;  ///< the swept area, metres; sorted by area (largest
+                                           ///< first), then by the first vertex
   double area = 0.0;                       ///< m^2 (outer minus holes)
-  std::vector<Track> tracks;               ///< every wheel, corner, the lead point, each hitch
-  std::vector<double> samples;             ///< the s values used, metres
-  double tolerance = 0.0;                  ///< the bound achieved, metres
+  /// Every track: the lead point; then per unit: its wheels (axle by axle from the front, left
+  /// then right), its corners (front-left, rear-left, rear-right, front-right), and its hitch
+  /// (units 1..N-1 only).
+  std::vector<Track> tracks;
+  std::vector<double> samples;  ///< the s values used, metres (increasing, first 0, last length)
+  double tolerance = 0.0;       ///< the bound achieved (<= the requested one), metres
 
-  /// The standard template set (Track pointers into `tracks`), given the turn side: +1 the
-  /// maneuver turns left (outer side is the vehicle's right), -1 right.
+  /// The standard template set, given the turn side: +1 the maneuver turns left (outer side is
+  /// the vehicle's right), -1 right. Throws std::invalid_argument for any other turn_side.
   const Track& outer_front_corner(int turn_side) const;  ///< the front-overhang path (unit 1)
-  const Track& outer_front_wheel(int turn_side) const;   ///< unit 1, frontmost axle
-  const Track& inner_rear_wheel(int turn_side) const;    ///< last unit, rearmost axle
+  const Track& outer_front_wheel(int turn_side) const;   ///< unit 1, frontmost axle, outer side
+  const Track& inner_rear_wheel(int turn_side) const;    ///< last unit, rearmost axle, inner side
 };
 
-/// Physical axle positions of a unit, metres behind its front point (Unit::axles, or the
-/// default: the front point and the effective rear axle for unit 1, the effective axle otherwise).
+/// Physical axle positions of a unit, metres behind its front point, sorted frontmost first:
+/// Unit::axles if given, else {0, L} for the first unit (steered axle and effective rear axle)
+/// and {L} for the others.
 std::vector<double> physical_axles(const Unit& unit, bool first);
 
-/// Body rectangle of unit j at a state, counter-clockwise: front-left, rear-left, rear-right,
-/// front-right... (see swept.cpp for the exact order), metres.
+/// Body rectangle of unit j (0-based) at a state, metres, counter-clockwise starting at the
+/// front-left corner: front-left, rear-left, rear-right, front-right. Unit-local x runs forward
+/// from the effective rear axle over [body_rear_x(), body_front_x()], y left over +-width/2.
 std::array<Vec2, 4> body_corners(const Vehicle& vehicle, const VehicleState& state, std::size_t j);
 
-/// Throws std::invalid_argument for a non-positive or non-finite tolerance.
+/// Samples, envelope and tracks of a solved maneuver. Throws std::invalid_argument for a
+/// tolerance that is not finite or below 1e-5 m. Cost: O(samples * units) states and a Clipper
+/// union of ~5 small polygons per unit and sample.
 SweptPath sweep(const Trajectory& trajectory, const SweptPathOptions& options = {});
+
+namespace detail {
+/// The samples sweep() uses for `tolerance` (metres); `achieved` receives the bound they meet.
+std::vector<double> sample_points(const Trajectory& trajectory, double tolerance,
+                                  double* achieved = nullptr);
+/// The envelope pieces (simple counter-clockwise polygons, metres) for states at the samples.
+std::vector<Ring> envelope_pieces(const Vehicle& vehicle, std::span<const VehicleState> states);
+/// Union of simple polygons (any orientation is normalised to counter-clockwise first) at
+/// kEnvelopeScale; the result is independent of the order of `pieces`. `area` receives m^2.
+std::vector<PolygonWithHoles> union_pieces(const std::vector<Ring>& pieces, double* area = nullptr);
+}  // namespace detail
 
 }  // namespace offtrack::geom

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "render/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "render/cairo_backend.hpp"
 
 namespace offtrack::render {
@@ -133,9 +133,11 @@ std::string render_to_memory(const Scene& scene, const Style& style, const PageS
 
 void render(const Scene& scene, const Style& style, const PageSetup& page,
             const Placement& placement, Format format, const std::string& path,
-            const RenderOptions& options) {
+            const RenderOptions& options, const std::vector<std::string>& inputs) {
   const std::string bytes = render_to_memory(scene, style, page, placement, format, options);
-  detail::write_file_atomically(path, bytes);
+  io::AtomicOutput out(path, inputs);
+  out.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.commit();
 }
 
 }  // namespace offtrack::render

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "io/error.hpp"
 #include "render/paper.hpp"
@@ -60,11 +61,12 @@ std::string render_to_memory(const Scene& scene, const Style& style, const PageS
                              const RenderOptions& options = {});
 
 /// Renders to `path` atomically: written to a temporary file in the same directory, then renamed
-/// over `path`; on any failure nothing is left behind (an existing file at `path` is untouched).
-/// Throws io::InputError naming the path if it cannot be written, else as render_to_memory().
+/// over `path` (io::AtomicOutput); on any failure nothing is left behind (an existing file at
+/// `path` is untouched), and `path` may not be one of `inputs`. Throws io::InputError naming the
+/// path if it cannot be written, else as render_to_memory().
 void render(const Scene& scene, const Style& style, const PageSetup& page,
             const Placement& placement, Format format, const std::string& path,
-            const RenderOptions& options = {});
+            const RenderOptions& options = {}, const std::vector<std::string>& inputs = {});
 
 /// Checks that every item of `scene` can be drawn with `style`; throws std::invalid_argument
 /// naming the layer, item index and problem.

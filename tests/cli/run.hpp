@@ -65,17 +65,31 @@ struct RunResult {
 /// Single-quotes `arg` for /bin/sh.
 inline std::string shell_quote(const std::string& arg) {
   std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+  for (char c : arg) {
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
+  }
+  q += '\'';
+  return q;
 }
 
 /// Runs OFFTRACK_BINARY with `args`; stdout and stderr go through files in `tmp`.
 inline RunResult run(const TempDir& tmp, const std::vector<std::string>& args) {
+  // Built by appending: GCC 12's -Wrestrict misfires on chains of operator+ here.
   std::string cmd = shell_quote(OFFTRACK_BINARY);
-  for (const auto& a : args) cmd += " " + shell_quote(a);
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += shell_quote(a);
+  }
   const fs::path out = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stdout");
   const fs::path err = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stderr");
-  cmd += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
+  cmd += " >";
+  cmd += shell_quote(out.string());
+  cmd += " 2>";
+  cmd += shell_quote(err.string());
+  cmd += " </dev/null";
   const int status = std::system(cmd.c_str());
   RunResult r;
   if (status != -1 && WIFEXITED(status)) r.code = WEXITSTATUS(status);

@@ -1,0 +1,275 @@
+// offtrack analyze — the design metrics of a maneuver (geom/metrics.hpp): swept area and width,
+// offtracking of every unit, articulation, steering, and for a path with an arc the radii about
+// its centre (CTR, outer front wheel, outer front overhang, minimum inside radius).
+//
+// Lengths are printed in `--units` (default: the path file's), areas in its square, angles in
+// degrees. `--tolerance` is the envelope's error bound in metres at full scale (default 0.005,
+// at least 1e-5: ten steps of the envelope's integer grid); `--step DS` the metric sampling step
+// in the output units (default 0.05 m). Events (steering lock, jackknife, pushed backwards) are
+// warnings on stderr and entries of "events", as in `offtrack trace`; the exit code stays 0.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "geom/metrics.hpp"
+#include "geom/solve.hpp"
+#include "geom/swept.hpp"
+#include "geom/vec.hpp"
+#include "io/atomic_file.hpp"
+#include "io/error.hpp"
+#include "io/json_writer.hpp"
+#include "io/number.hpp"
+#include "io/path_file.hpp"
+#include "io/vehicle_file.hpp"
+
+namespace offtrack::cli {
+
+namespace {
+
+/// Most metric samples one analysis may take (as trace's limit on printed samples).
+constexpr double max_samples = 10'000'000;
+/// Default metric sampling step, metres.
+constexpr double default_step_m = 0.05;
+/// Smallest envelope tolerance accepted, metres: ten units of the Clipper grid.
+constexpr double min_tolerance_m = 10.0 / geom::kEnvelopeScale;
+
+struct AnalyzeOptions {
+  std::string vehicle, path, units, output = "-";
+  double tolerance = 0.005;
+  double step = 0;
+  CLI::Option* step_option = nullptr;
+  bool json = false;
+};
+
+const char* kind_name(geom::EventKind k) {
+  switch (k) {
+    case geom::EventKind::steering_lock:
+      return "steering_lock";
+    case geom::EventKind::articulation_limit:
+      return "articulation_limit";
+    case geom::EventKind::pushed_backwards:
+      return "pushed_backwards";
+  }
+  return "unknown";
+}
+
+/// The same record as `offtrack trace --format json` writes for an event.
+void write_event(io::JsonWriter& w, const geom::Event& e, const geom::Vehicle& v, double to_m) {
+  w.begin_object(true);
+  w.key("kind");
+  w.value(kind_name(e.kind));
+  w.key("unit");
+  w.value(e.unit + 1);
+  w.key("s_begin");
+  w.value(e.s_begin / to_m);
+  w.key("s_end");
+  w.value(e.s_end / to_m);
+  if (e.kind == geom::EventKind::pushed_backwards) {
+    w.key("peak");  // most negative rear-axle speed per unit lead travel (m/m)
+    w.value(e.peak);
+  } else {
+    w.key("peak_deg");
+    w.value(geom::deg(e.peak));
+    w.key("limit_deg");
+    w.value(geom::deg(e.limit));
+  }
+  w.key("message");
+  w.value(geom::describe(e, v));
+  w.end_object();
+}
+
+std::vector<double> scaled(const std::vector<double>& xs, double factor) {
+  std::vector<double> out;
+  for (double x : xs) out.push_back(x * factor);
+  return out;
+}
+
+struct Result {
+  const AnalyzeOptions& o;
+  const geom::Trajectory& traj;
+  const geom::SweptPath& swept;
+  const geom::Metrics& m;
+  io::Units units;
+  double step;  ///< metres
+};
+
+void write_json(std::ostream& os, const Result& r) {
+  const double to_m = io::metres_per(r.units);
+  const geom::Vehicle& v = r.traj.vehicle();
+  io::JsonWriter w(os);
+  w.begin_object();
+  w.key("vehicle");
+  w.value(r.o.vehicle);
+  w.key("path");
+  w.value(r.o.path);
+  w.key("units");
+  w.value(io::name(r.units));
+  w.key("angles");
+  w.value("deg");
+  w.key("length");
+  w.value(r.traj.length() / to_m);
+  w.key("step");
+  w.value(r.step / to_m);
+  w.key("envelope_tolerance");
+  w.value(r.swept.tolerance / to_m);
+  w.key("swept_area");
+  w.value(r.m.swept_area / (to_m * to_m));
+  w.key("max_swept_width");
+  w.value(r.m.max_swept_width / to_m);
+  w.key("max_offtracking");
+  w.array(scaled(r.m.max_offtracking, 1.0 / to_m));
+  w.key("max_articulation_deg");
+  w.array(scaled(r.m.max_articulation, 180.0 / geom::pi));
+  w.key("max_steer_deg");
+  w.value(geom::deg(r.m.max_steer));
+  if (r.m.arc) {
+    const geom::ArcMetrics& a = *r.m.arc;
+    w.key("turn");
+    w.value(a.turn_side > 0 ? "left" : "right");
+    w.key("turn_centre");
+    w.begin_array(true);
+    w.value(a.centre.x() / to_m);
+    w.value(a.centre.y() / to_m);
+    w.end_array();
+    w.key("ctr");
+    w.value(a.ctr / to_m);
+    w.key("outer_front_wheel_radius");
+    w.value(a.outer_front_wheel_radius / to_m);
+    w.key("outer_front_overhang_radius");
+    w.value(a.outer_front_overhang_radius / to_m);
+    w.key("min_inside_radius");
+    w.value(a.min_inside_radius / to_m);
+  }
+  w.key("events");
+  w.begin_array();
+  for (const auto& e : r.traj.events) write_event(w, e, v, to_m);
+  w.end_array();
+  w.key("notes");
+  w.array(r.traj.notes);
+  w.end_object();
+  w.finish();
+}
+
+/// `x` with `digits` decimals, without the "-0.000" of a tiny negative value.
+std::string fixed(double x, int digits) {
+  std::string t = fmt::format("{:.{}f}", x, digits);
+  if (t.front() == '-' && t.find_first_not_of("-0.") == std::string::npos) t.erase(0, 1);
+  return t;
+}
+
+void write_table(std::ostream& os, const Result& r) {
+  const double to_m = io::metres_per(r.units);
+  const geom::Vehicle& v = r.traj.vehicle();
+  const std::string u(io::name(r.units));
+  auto len = [&](double metres) { return fixed(metres / to_m, 3) + " " + u; };
+  auto line = [&](const std::string& label, const std::string& value) {
+    os << fmt::format("{:<30} {}\n", label, value);
+  };
+  os << fmt::format("vehicle: {}\npath: {} ({})\n\n", v.name, r.o.path, len(r.traj.length()));
+  line("swept area", fixed(r.m.swept_area / (to_m * to_m), 3) + " " + u + "^2");
+  line("max swept width", len(r.m.max_swept_width));
+  for (std::size_t j = 0; j < v.size(); ++j)
+    line(fmt::format("max offtracking, unit {}", j + 1),
+         fmt::format("{}  ({})", len(r.m.max_offtracking[j]), v.units[j].name));
+  for (std::size_t j = 0; j + 1 < v.size(); ++j)
+    line(fmt::format("max articulation, units {}-{}", j + 1, j + 2),
+         fmt::format("{:.2f} deg", geom::deg(r.m.max_articulation[j])));
+  line("max steer", fmt::format("{:.2f} deg", geom::deg(r.m.max_steer)));
+  if (r.m.arc) {
+    const geom::ArcMetrics& a = *r.m.arc;
+    os << fmt::format("\nabout the centre of the first arc (segment {}, {} turn) at ({}, {}) {}:\n",
+                      a.segment + 1, a.turn_side > 0 ? "left" : "right",
+                      fixed(a.centre.x() / to_m, 3), fixed(a.centre.y() / to_m, 3), u);
+    line("centreline turning radius", len(a.ctr));
+    line("outer front wheel radius", len(a.outer_front_wheel_radius));
+    line("outer front overhang radius", len(a.outer_front_overhang_radius));
+    line("min inside radius", len(a.min_inside_radius));
+  }
+  os << fmt::format("\nevents: {}\n", r.traj.events.empty() ? "none" : "");
+  for (const auto& e : r.traj.events) os << "  " << geom::describe(e, v) << "\n";
+  os << fmt::format("\n(envelope tolerance {}, metrics sampled every {})\n", len(r.swept.tolerance),
+                    len(r.step));
+}
+
+int run(const AnalyzeOptions& o) {
+  const io::VehicleFile vf = io::read_vehicle(o.vehicle);
+  const io::PathFile pf = io::read_path(o.path);
+  io::check_against(pf, vf.vehicle);
+  const io::Units units = choose_units(o.units, pf.units);
+  const double to_m = io::metres_per(units);
+  const double tolerance = require_positive(o.tolerance, "--tolerance", "length in metres");
+  if (tolerance < min_tolerance_m)
+    throw io::InputError({}, "--tolerance",
+                         fmt::format("must be at least {} m (got {})",
+                                     io::format_number(min_tolerance_m), o.tolerance));
+  const double step_m = o.step_option && o.step_option->count() > 0
+                            ? require_positive(o.step, "--step", "length") * to_m
+                            : default_step_m;
+  const double length = pf.path.length();
+  const double count = std::floor(length / step_m) + 2;
+  if (!(count <= max_samples)) {
+    const std::string n =
+        count < 1e15 ? fmt::format("{:.0f}", count) : fmt::format("{:.3g}", count);
+    throw io::InputError(
+        {}, "--step",
+        fmt::format("step too small: {} samples exceed the limit of {:.0f}", n, max_samples),
+        fmt::format("the path is {} {} long", length / to_m, io::name(units)));
+  }
+
+  io::AtomicOutput out(o.output, {o.vehicle, o.path});
+
+  geom::SolveOptions so;
+  so.initial_headings = pf.unit_headings;
+  const geom::Trajectory traj = geom::solve(vf.vehicle, pf.path, so);
+  for (const auto& e : traj.events) {
+    std::string msg = geom::describe(e, vf.vehicle);
+    if (units != io::Units::m)
+      msg += fmt::format(" [s = {:.3f} to {:.3f} {}]", e.s_begin / to_m, e.s_end / to_m,
+                         io::name(units));
+    warn(msg);
+  }
+  for (const auto& n : traj.notes) note(n);
+
+  geom::SweptPathOptions sw;
+  sw.tolerance = tolerance;
+  const geom::SweptPath swept = geom::sweep(traj, sw);
+  const geom::Metrics m = geom::analyze(traj, swept, step_m);
+
+  const Result r{o, traj, swept, m, units, step_m};
+  if (o.json)
+    write_json(out.stream(), r);
+  else
+    write_table(out.stream(), r);
+  out.commit();
+  return exit_ok;
+}
+
+Command add_analyze(CLI::App& parent) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "analyze",
+      "Design metrics of a maneuver: swept area and width, offtracking, articulation, steering, "
+      "turning radii.");
+  app->add_option("--vehicle", o->vehicle, "vehicle file (TOML)")->required();
+  app->add_option("--path", o->path, "path file of the lead point (TOML)")->required();
+  app->add_option("--units", o->units, "output length unit, m or ft (default: the path file's)")
+      ->check(CLI::IsMember({"m", "ft"}));
+  app->add_flag("--json", o->json, "print JSON instead of a table");
+  app->add_option("--tolerance", o->tolerance,
+                  "envelope error bound, metres at full scale (default 0.005, at least 1e-5)");
+  o->step_option = app->add_option("--step", o->step,
+                                   "metric sampling step DS in output units (default 0.05 m)");
+  app->add_option("-o,--output", o->output, "output file ('-' or absent: standard output)");
+  return {app, [o] { return run(*o); }};
+}
+
+const Registration registration{40, add_analyze};
+
+}  // namespace
+
+}  // namespace offtrack::cli

@@ -1,0 +1,115 @@
+// Turning-template definitions. See template_file.hpp.
+#include "io/template_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "geom/vec.hpp"
+#include "io/path_file.hpp"
+#include "io/toml_reader.hpp"
+
+namespace offtrack::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& base_file, const std::string& relative) {
+  const fs::path rel(relative);
+  if (rel.is_absolute()) return rel.string();
+  return (fs::path(base_file).parent_path() / rel).lexically_normal().string();
+}
+
+// A file named by `key` must exist; say so at the key rather than in the missing file.
+std::string existing_file(const Table& t, std::string_view key) {
+  const std::string name = t.string(key);
+  const std::string path = resolve(t.file(), name);
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw t.error(key, fmt::format("file '{}' not found (looked for '{}')", name, path),
+                  "paths are relative to the template file");
+  return path;
+}
+
+Located located(const Table& t, std::string_view key) {
+  return {t.string(key), t.location(key), t.path_of(key)};
+}
+
+// Overall length of the vehicle laid out straight: frontmost to rearmost body point (metres).
+double overall_length(const geom::Vehicle& v) {
+  double front = 0, rear = 0, x = 0;  // x: position of the current unit's front point (0 = lead)
+  for (std::size_t j = 0; j < v.size(); ++j) {
+    const geom::Unit& u = v.units[j];
+    front = std::max(front, x + u.front_overhang);
+    rear = std::min(rear, x + u.front_overhang - u.length);
+    x -= u.wheelbase - u.hitch;  // the next front point: hitch of this unit
+  }
+  return front - rear;
+}
+
+geom::DesignTurn read_design_turn(const Table& t, double to_m, const geom::Vehicle& vehicle) {
+  t.only({"outer_front_wheel_radius", "angle_deg", "turn", "approach", "exit"});
+  geom::DesignTurn d;
+  d.outer_wheel_radius = t.positive("outer_front_wheel_radius") * to_m;
+  d.angle = geom::rad(t.has("angle_deg") ? t.in_range("angle_deg", 1e-9, 360.0) : 180.0);
+  d.left = !t.has("turn") || t.choice("turn", {"left", "right"}) == "left";
+  const double length = overall_length(vehicle);
+  d.approach = t.has("approach") ? t.positive("approach") * to_m : length;
+  d.exit = t.has("exit") ? t.in_range("exit", 0.0, 1e6) * to_m : length;
+  return d;
+}
+
+SheetOptions read_sheet(const Table& t, double to_m) {
+  t.only({"paper", "orientation", "margins_mm", "scale", "style", "outline_every_deg",
+          "outline_spacing", "angle_marks_deg", "wheel_paths"});
+  SheetOptions s;
+  for (auto [key, slot] : {std::pair{"paper", &s.paper}, std::pair{"orientation", &s.orientation},
+                           std::pair{"scale", &s.scale}, std::pair{"style", &s.style}})
+    if (t.has(key)) *slot = located(t, key);
+  if (t.has("margins_mm")) s.margins_mm = t.in_range("margins_mm", 0.0, 200.0);
+  if (t.has("outline_every_deg")) s.outline_every_deg = t.in_range("outline_every_deg", 1.0, 360.0);
+  if (t.has("outline_spacing")) s.outline_spacing = t.positive("outline_spacing") * to_m;
+  if (t.has("angle_marks_deg")) s.angle_marks_deg = t.in_range("angle_marks_deg", 1.0, 180.0);
+  if (t.has("wheel_paths")) s.wheel_paths = t.boolean("wheel_paths");
+  return s;
+}
+
+}  // namespace
+
+TemplateFile read_template(const std::string& path) {
+  const Table root = parse_file(path);
+  root.only({"title", "units", "vehicle", "maneuver", "design_turn", "sheet"});
+  TemplateFile out;
+  out.file = path;
+  out.title = root.string("title");
+  out.units = *parse_units(root.choice("units", {"m", "ft"}));
+  const double to_m = metres_per(out.units);
+  out.vehicle_file = existing_file(root, "vehicle");
+  out.vehicle = read_vehicle(out.vehicle_file);
+
+  const bool has_maneuver = root.has("maneuver"), has_turn = root.has("design_turn");
+  if (has_maneuver == has_turn)
+    throw root.error(has_maneuver ? "design_turn" : "maneuver",
+                     has_maneuver ? "give either `maneuver` or [design_turn], not both"
+                                  : "a template needs a `maneuver` file or a [design_turn] table");
+  if (has_maneuver) {
+    out.maneuver_file = existing_file(root, "maneuver");
+    PathFile pf = read_path(out.maneuver_file);
+    check_against(pf, out.vehicle.vehicle);
+    out.path = std::move(pf.path);
+    out.unit_headings = std::move(pf.unit_headings);
+  } else {
+    const Table turn = root.table("design_turn");
+    out.design_turn = read_design_turn(turn, to_m, out.vehicle.vehicle);
+    try {
+      out.path = geom::design_turn_path(out.vehicle.vehicle, *out.design_turn);
+    } catch (const std::invalid_argument& e) {
+      throw turn.error("outer_front_wheel_radius", e.what());
+    }
+  }
+  if (root.has("sheet")) out.sheet = read_sheet(root.table("sheet"), to_m);
+  return out;
+}
+
+}  // namespace offtrack::io

@@ -1,0 +1,65 @@
+// Reading a turning-template definition (TOML; keys documented in templates/README.md): which
+// vehicle, which maneuver (a path file, or an AASHTO design turn), and how to draw the sheet.
+//
+//   title = "..."                 required: the sheet's title
+//   units = "m" | "ft"            required: units of the lengths below and of the sheet's labels
+//   vehicle = "FILE"              required: vehicle file, relative to this file
+//   maneuver = "FILE"             a path file, relative to this file — or instead:
+//   [design_turn]                 the AASHTO minimum turn (geom/design_turn.hpp)
+//     outer_front_wheel_radius    > 0: the design turning radius (path of the outer front wheel)
+//     angle_deg                   0 < x <= 360, default 180
+//     turn = "left" | "right"     default "left"
+//     approach, exit              >= 0 straights before/after (default: the vehicle's length)
+//   [sheet]                       all optional; command-line options override them
+//     paper = "A3" | "ANSI B" ... orientation = "landscape" | "portrait"   margins_mm >= 0
+//     scale = "1:500" | "1in=40ft"   style = "aashto" | "report" | "draft" | FILE.toml
+//     outline_every_deg > 0       design turns: vehicle outlines every so many degrees of arc
+//     outline_spacing > 0         other maneuvers: outlines every so much lead travel (units)
+//     angle_marks_deg > 0         radial marks on the arc (default 30)
+//     wheel_paths = true|false    draw every wheel's path, not only the standard three
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "geom/design_turn.hpp"
+#include "geom/path.hpp"
+#include "io/error.hpp"
+#include "io/vehicle_file.hpp"
+
+namespace offtrack::io {
+
+/// A string option with where it came from, so its own parser can point at it.
+struct Located {
+  std::string value;
+  Location where;
+  std::string key;
+};
+
+struct SheetOptions {
+  std::optional<Located> paper, orientation, scale, style;
+  std::optional<double> margins_mm;
+  std::optional<double> outline_every_deg;  ///< degrees
+  std::optional<double> outline_spacing;    ///< metres
+  double angle_marks_deg = 30;
+  bool wheel_paths = false;
+};
+
+struct TemplateFile {
+  std::string file;        ///< the template's path as given
+  std::string title;
+  Units units = Units::m;  ///< label units
+  std::string vehicle_file;
+  VehicleFile vehicle;
+  std::string maneuver_file;  ///< "" for a design turn
+  geom::Path path;
+  std::vector<double> unit_headings;             ///< radians; empty: aligned start
+  std::optional<geom::DesignTurn> design_turn;   ///< SI
+  SheetOptions sheet;
+};
+
+/// Throws InputError (file, line, column, key) for anything wrong, including a missing vehicle or
+/// maneuver file (located at the key that names it).
+TemplateFile read_template(const std::string& path);
+
+}  // namespace offtrack::io

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/events.hpp"
 #include "cli/options.hpp"
 #include "geom/metrics.hpp"
 #include "geom/solve.hpp"
@@ -68,7 +69,7 @@ int run(const EnvelopeOptions& o) {
   geom::SolveOptions so;
   so.initial_headings = pf.unit_headings;
   const geom::Trajectory traj = geom::solve(vf.vehicle, pf.path, so);
-  for (const auto& e : traj.events) warn(geom::describe(e, vf.vehicle));
+  report_events(traj, units);
   for (const auto& n : traj.notes) note(n);
 
   geom::SweptPathOptions sw;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/events.hpp"
 #include "cli/options.hpp"
 #include "geom/metrics.hpp"
 #include "geom/solve.hpp"
@@ -175,7 +176,7 @@ int run(const RenderArgs& a) {
   const render::Placement placement = render::place_centred(box, scale, drawing.drawable());
   render::add_sheet_furniture(scene, in, page, placement, style);
 
-  for (const auto& e : traj.events) warn(geom::describe(e, t.vehicle.vehicle));
+  report_events(traj, t.units);
   render::RenderOptions ro;
   ro.dpi = a.dpi;
   ro.title = t.title;

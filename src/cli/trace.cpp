@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/events.hpp"
 #include "cli/options.hpp"
 #include "geom/solve.hpp"
 #include "geom/vec.hpp"
@@ -71,42 +72,6 @@ std::vector<double> row(const geom::VehicleState& st, double s_out, double to_m)
   return r;
 }
 
-const char* kind_name(geom::EventKind k) {
-  switch (k) {
-    case geom::EventKind::steering_lock:
-      return "steering_lock";
-    case geom::EventKind::articulation_limit:
-      return "articulation_limit";
-    case geom::EventKind::pushed_backwards:
-      return "pushed_backwards";
-  }
-  return "unknown";
-}
-
-void write_event(io::JsonWriter& w, const geom::Event& e, const geom::Vehicle& v, double to_m) {
-  w.begin_object(true);
-  w.key("kind");
-  w.value(kind_name(e.kind));
-  w.key("unit");
-  w.value(e.unit + 1);
-  w.key("s_begin");
-  w.value(e.s_begin / to_m);
-  w.key("s_end");
-  w.value(e.s_end / to_m);
-  if (e.kind == geom::EventKind::pushed_backwards) {
-    w.key("peak");  // most negative rear-axle speed per unit lead travel (m/m)
-    w.value(e.peak);
-  } else {
-    w.key("peak_deg");
-    w.value(geom::deg(e.peak));
-    w.key("limit_deg");
-    w.value(geom::deg(e.limit));
-  }
-  w.key("message");
-  w.value(geom::describe(e, v));
-  w.end_object();
-}
-
 int run(const TraceOptions& o) {
   const io::VehicleFile vf = io::read_vehicle(o.vehicle);
   const io::PathFile pf = io::read_path(o.path);
@@ -138,14 +103,7 @@ int run(const TraceOptions& o) {
   so.initial_headings = pf.unit_headings;
   const geom::Trajectory traj = geom::solve(vf.vehicle, pf.path, so);
 
-  for (const auto& e : traj.events) {
-    std::string msg = geom::describe(e, vf.vehicle);
-    if (units != io::Units::m)
-      msg += fmt::format(" [s = {:.3f} to {:.3f} {}]", e.s_begin / to_m, e.s_end / to_m,
-                         io::name(units));
-    warn(msg);
-  }
-  for (const auto& n : traj.notes) note(n);
+  report_events(traj, units);
 
   const std::vector<std::string> columns = column_names(vf.vehicle.size());
   std::ostream& os = out.stream();

@@ -1,0 +1,59 @@
+// Event reporting shared by the subcommands. See events.hpp.
+#include "cli/events.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/options.hpp"
+#include "geom/vec.hpp"
+
+namespace offtrack::cli {
+
+const char* event_kind_name(geom::EventKind kind) {
+  switch (kind) {
+    case geom::EventKind::steering_lock:
+      return "steering_lock";
+    case geom::EventKind::articulation_limit:
+      return "articulation_limit";
+    case geom::EventKind::pushed_backwards:
+      return "pushed_backwards";
+  }
+  return "unknown";
+}
+
+void write_event(io::JsonWriter& w, const geom::Event& e, const geom::Vehicle& v, double to_m) {
+  w.begin_object(true);
+  w.key("kind");
+  w.value(event_kind_name(e.kind));
+  w.key("unit");
+  w.value(e.unit + 1);
+  w.key("s_begin");
+  w.value(e.s_begin / to_m);
+  w.key("s_end");
+  w.value(e.s_end / to_m);
+  if (e.kind == geom::EventKind::pushed_backwards) {
+    w.key("peak");  // most negative rear-axle speed per unit lead travel (m/m)
+    w.value(e.peak);
+  } else {
+    w.key("peak_deg");
+    w.value(geom::deg(e.peak));
+    w.key("limit_deg");
+    w.value(geom::deg(e.limit));
+  }
+  w.key("message");
+  w.value(geom::describe(e, v));
+  w.end_object();
+}
+
+void report_events(const geom::Trajectory& trajectory, io::Units units) {
+  const double to_m = io::metres_per(units);
+  for (const auto& e : trajectory.events) {
+    std::string msg = geom::describe(e, trajectory.vehicle());
+    if (units != io::Units::m)
+      msg += fmt::format(" [s = {:.3f} to {:.3f} {}]", e.s_begin / to_m, e.s_end / to_m,
+                         io::name(units));
+    warn(msg);
+  }
+  for (const auto& n : trajectory.notes) note(n);
+}
+
+}  // namespace offtrack::cli

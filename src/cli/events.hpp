@@ -1,0 +1,22 @@
+// Reporting trajectory events (steering lock, jackknife, pushed backwards) from any subcommand:
+// as warnings on stderr and as JSON records, the same everywhere.
+#pragma once
+
+#include "geom/trajectory.hpp"
+#include "io/json_writer.hpp"
+#include "io/units.hpp"
+
+namespace offtrack::cli {
+
+/// The JSON name of an event kind ("steering_lock", "articulation_limit", "pushed_backwards").
+const char* event_kind_name(geom::EventKind kind);
+
+/// One event as a JSON object: kind, unit (1-based), s_begin, s_end (in units of `to_m` metres),
+/// peak_deg and limit_deg (or peak, m/m, for pushed_backwards), message.
+void write_event(io::JsonWriter& w, const geom::Event& e, const geom::Vehicle& v, double to_m);
+
+/// Every event and solver note of `trajectory` on stderr ("offtrack: warning: ..."), with the
+/// s range repeated in `units` when they are not metres.
+void report_events(const geom::Trajectory& trajectory, io::Units units);
+
+}  // namespace offtrack::cli

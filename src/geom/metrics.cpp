@@ -40,6 +40,74 @@ double segment_distance(const Vec2& q, const Vec2& a, const Vec2& b) {
   return (a + t * ab - q).norm();
 }
 
+/// A uniform grid over the envelope's edges, so a line query visits only the edges near the line
+/// (about sqrt(E) cells instead of all E edges). Exact: every edge meeting the line is found.
+class EdgeGrid {
+ public:
+  explicit EdgeGrid(const std::vector<Edge>& edges) : edges_(edges), stamp_(edges.size(), 0) {
+    if (edges.empty()) return;
+    lo_ = hi_ = edges.front().a;
+    for (const Edge& e : edges) {
+      lo_ = lo_.cwiseMin(e.a).cwiseMin(e.b);
+      hi_ = hi_.cwiseMax(e.a).cwiseMax(e.b);
+    }
+    const Vec2 size = (hi_ - lo_).cwiseMax(Vec2(1e-9, 1e-9));
+    const double cells = std::max(1.0, std::sqrt(static_cast<double>(edges.size())));
+    cell_ = std::max(size.x(), size.y()) / cells;
+    nx_ = static_cast<int>(size.x() / cell_) + 1;
+    ny_ = static_cast<int>(size.y() / cell_) + 1;
+    bins_.resize(static_cast<std::size_t>(nx_) * ny_);
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const Vec2 a = edges[k].a.cwiseMin(edges[k].b), b = edges[k].a.cwiseMax(edges[k].b);
+      for (int i = ix(a.x()); i <= ix(b.x()); ++i)
+        for (int j = iy(a.y()); j <= iy(b.y()); ++j) bins_[j * nx_ + i].push_back(k);
+    }
+  }
+
+  /// Calls f(edge) once for every edge in a cell that the line p + t u (|u| = 1) crosses.
+  template <class F>
+  void along_line(const Vec2& p, const Vec2& u, F&& f) const {
+    if (edges_.empty()) return;
+    ++epoch_;
+    // Clip the line to the grid's box, then visit the cells at half-cell steps plus their
+    // neighbours (a line can graze a cell corner between two steps).
+    double t0 = -std::numeric_limits<double>::infinity(), t1 = -t0;
+    for (int d = 0; d < 2; ++d) {
+      if (std::abs(u[d]) < 1e-300) {
+        if (p[d] < lo_[d] - cell_ || p[d] > hi_[d] + cell_) return;
+        continue;
+      }
+      double a = (lo_[d] - cell_ - p[d]) / u[d], b = (hi_[d] + cell_ - p[d]) / u[d];
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (t0 > t1) return;
+    for (double t = t0; t <= t1 + 0.5 * cell_; t += 0.5 * cell_) {
+      const Vec2 q = p + t * u;
+      const int ci = ix(q.x()), cj = iy(q.y());
+      for (int i = std::max(ci - 1, 0); i <= std::min(ci + 1, nx_ - 1); ++i)
+        for (int j = std::max(cj - 1, 0); j <= std::min(cj + 1, ny_ - 1); ++j)
+          for (std::size_t k : bins_[j * nx_ + i])
+            if (stamp_[k] != epoch_) {
+              stamp_[k] = epoch_;
+              f(edges_[k]);
+            }
+    }
+  }
+
+ private:
+  int ix(double x) const { return std::clamp(static_cast<int>((x - lo_.x()) / cell_), 0, nx_ - 1); }
+  int iy(double y) const { return std::clamp(static_cast<int>((y - lo_.y()) / cell_), 0, ny_ - 1); }
+  const std::vector<Edge>& edges_;
+  Vec2 lo_{0, 0}, hi_{0, 0};
+  double cell_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::vector<std::size_t>> bins_;
+  mutable std::vector<unsigned> stamp_;
+  mutable unsigned epoch_ = 0;
+};
+
 /// Even-odd point-in-envelope test (a ray towards +x, half-open in y).
 bool inside(const std::vector<Edge>& edges, const Vec2& q) {
   bool in = false;
@@ -54,15 +122,15 @@ bool inside(const std::vector<Edge>& edges, const Vec2& q) {
 /// Length of the interval of the line p + t n (|n| = 1) inside the envelope that contains t = 0
 /// (or, if p is outside, the interval nearest to it; 0 if the line misses the envelope), cut at
 /// t = 1/kappa, the lead path's centre of curvature, when kappa != 0.
-double chord_width(const std::vector<Edge>& edges, const Vec2& p, const Vec2& n, double kappa) {
+double chord_width(const EdgeGrid& grid, const Vec2& p, const Vec2& n, double kappa) {
   const Vec2 m(n.y(), -n.x());  // along the path: the line is {q : (q - p) . m = 0}
   std::vector<double> ts;
-  for (const Edge& e : edges) {
+  grid.along_line(p, n, [&](const Edge& e) {
     const double da = (e.a - p).dot(m), db = (e.b - p).dot(m);
-    if ((da > 0) == (db > 0)) continue;  // half-open: a vertex on the line counts once
+    if ((da > 0) == (db > 0)) return;  // half-open: a vertex on the line counts once
     const Vec2 x = e.a + (e.b - e.a) * (da / (da - db));
     ts.push_back((x - p).dot(n));
-  }
+  });
   if (ts.size() < 2) return 0.0;
   std::sort(ts.begin(), ts.end());
   // Inside intervals are [ts[0], ts[1]], [ts[2], ts[3]], ...
@@ -90,26 +158,21 @@ double chord_width(const std::vector<Edge>& edges, const Vec2& p, const Vec2& n,
   return width;
 }
 
-/// The lead path as a polyline with chord error <= kOfftrackingChordTolerance, extended by its
-/// end tangents over `extension` metres before s = 0 and after the end.
+/// The lead path as a coarse polyline (chords of at most 0.5 m), extended by its end tangents over
+/// `extension` metres before s = 0 and after the end; distances are refined on the analytic path.
 struct PathPolyline {
+  const Path& path;
   std::vector<double> s;
   std::vector<Vec2> p;
 
-  PathPolyline(const Path& path, double extension) {
+  PathPolyline(const Path& path_, double extension) : path(path_) {
     const PathPoint first = path.at(0.0);
     s.push_back(-extension);
     p.push_back(first.position - extension * first.direction * unit(first.heading));
     for (std::size_t i = 0; i < path.size(); ++i) {
       const Segment& seg = path.segment(i);
       const double s0 = path.segment_start(i);
-      const double kmax = std::max(std::abs(seg.kappa_from), std::abs(seg.kappa_to));
-      // A chord of arc length ds on a curve of curvature <= kmax deviates by <= kmax ds^2 / 8.
-      std::size_t n = 1;
-      if (kmax > 0) {
-        const double ds = std::sqrt(8.0 * kOfftrackingChordTolerance / kmax);
-        n = static_cast<std::size_t>(std::ceil(seg.length / ds));
-      }
+      const auto n = static_cast<std::size_t>(std::ceil(seg.length / 0.5));
       for (std::size_t k = 0; k < n; ++k) {
         const double sk = s0 + seg.length * static_cast<double>(k) / static_cast<double>(n);
         s.push_back(sk);
@@ -123,14 +186,41 @@ struct PathPolyline {
     p.push_back(last.position + extension * last.direction * unit(last.heading));
   }
 
-  /// Distance from q to the chords that overlap the arc-length window [lo, hi].
+  /// Distance from q to the path over the arc-length window [lo, hi]: the nearest coarse chord,
+  /// then Newton on the analytic path from the chord's foot point (the extensions are straight,
+  /// their chords exact).
   double distance(const Vec2& q, double lo, double hi) const {
     auto first = std::upper_bound(s.begin(), s.end(), lo);
     std::size_t k = first == s.begin() ? 0 : static_cast<std::size_t>(first - s.begin()) - 1;
     double best = std::numeric_limits<double>::infinity();
-    for (; k + 1 < s.size() && s[k] <= hi; ++k)
-      best = std::min(best, segment_distance(q, p[k], p[k + 1]));
-    return best;
+    std::size_t best_k = k;
+    for (; k + 1 < s.size() && s[k] <= hi; ++k) {
+      const double d = segment_distance(q, p[k], p[k + 1]);
+      if (d < best) {
+        best = d;
+        best_k = k;
+      }
+    }
+    if (!std::isfinite(best) || best_k == 0 || best_k + 2 >= s.size()) return best;  // extension
+    // Bracket: the chords either side of the nearest one (the foot is within a chord of it).
+    const double a = s[best_k - 1], b = s[std::min(best_k + 2, s.size() - 2)];
+    const Vec2 ab = p[best_k + 1] - p[best_k];
+    double t = s[best_k] + (s[best_k + 1] - s[best_k]) *
+                               std::clamp((q - p[best_k]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    for (int it = 0; it < 8; ++it) {
+      const PathPoint pt = path.at(t);
+      const Vec2 d = pt.position - q;
+      const Vec2 tangent = pt.direction * unit(pt.heading);  // dP/ds
+      const double g = d.dot(tangent), dg = 1.0 + pt.curvature * d.dot(left_normal(pt.heading));
+      const double next = std::clamp(t - g / std::max(dg, 1e-3), a, b);
+      if (std::abs(next - t) < kOfftrackingChordTolerance) {
+        t = next;
+        break;
+      }
+      t = next;
+    }
+    // Not min() with the chord distance: on the inside of a curve a chord is nearer than the arc.
+    return (path.at(t).position - q).norm();
   }
 };
 
@@ -182,6 +272,7 @@ Metrics analyze(const Trajectory& trajectory, const SweptPath& swept, double ste
   const double window = 2.0 * chain;
 
   const std::vector<Edge> edges = envelope_edges(swept);
+  const EdgeGrid grid(edges);
   const PathPolyline polyline(path, window);
 
   Metrics m;
@@ -196,7 +287,7 @@ Metrics analyze(const Trajectory& trajectory, const SweptPath& swept, double ste
     trajectory.at(s, st);
     m.s.push_back(s);
     const double w =
-        chord_width(edges, st.lead.position, left_normal(st.lead.heading), st.lead.curvature);
+        chord_width(grid, st.lead.position, left_normal(st.lead.heading), st.lead.curvature);
     m.swept_width.push_back(w);
     m.max_swept_width = std::max(m.max_swept_width, w);
     for (std::size_t j = 0; j < n; ++j) {

@@ -21,8 +21,10 @@
 //    sum(L_j + |lambda_j|), which bounds |R_j - lead point|), with the path extended beyond both
 //    ends along its end tangents (the vehicle arrived along the start tangent and leaves along the
 //    end tangent). A path that returns near itself after more than D of travel is not counted.
-//    The path is replaced by a polyline whose chords deviate from it by at most
-//    kOfftrackingChordTolerance; R_j comes from the trajectory (the solver's tolerance).
+//    The nearest chord of a coarse polyline of the path (chords of at most 0.5 m) is found first,
+//    then the foot point is refined on the analytic path by Newton's method on
+//    (P(t) - R_j) . P'(t) = 0 to within kOfftrackingChordTolerance; R_j comes from the trajectory
+//    (the solver's tolerance).
 //  - articulation (VehicleState::articulation) and steer (VehicleState::steer): exact at the
 //    samples, to the solver's tolerance.
 //  - ctr: exact (the arc's radius). outer_front_wheel_radius / outer_front_overhang_radius: the
@@ -41,8 +43,7 @@
 
 namespace offtrack::geom {
 
-/// Largest deviation (metres) of the polyline that stands for the lead path in the offtracking
-/// search from the analytic path.
+/// Accuracy (metres) of the offtracking foot-point search on the analytic lead path.
 inline constexpr double kOfftrackingChordTolerance = 1e-6;
 
 /// Radii about the centre of the path's first arc (only when the path has an arc), metres.

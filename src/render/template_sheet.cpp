@@ -128,11 +128,14 @@ void add_radii(Scene& scene, const SheetInput& in) {
 void add_grid(Scene& scene, const Style& style, const Box& box) {
   if (!style.grid || box.empty) return;
   Layer& grid = scene.layer("grid");
+  // Snapped outwards to whole grid cells, so the lines meet at the border.
   const double g = style.grid_spacing_m;
-  for (double x = std::floor(box.min.x() / g) * g; x <= box.max.x() + 1e-9; x += g)
-    grid.add(Polyline{{Vec2(x, box.min.y()), Vec2(x, box.max.y())}, false}, "grid");
-  for (double y = std::floor(box.min.y() / g) * g; y <= box.max.y() + 1e-9; y += g)
-    grid.add(Polyline{{Vec2(box.min.x(), y), Vec2(box.max.x(), y)}, false}, "grid");
+  const double x0 = std::floor(box.min.x() / g) * g, x1 = std::ceil(box.max.x() / g) * g;
+  const double y0 = std::floor(box.min.y() / g) * g, y1 = std::ceil(box.max.y() / g) * g;
+  for (double x = x0; x <= x1 + 1e-9; x += g)
+    grid.add(Polyline{{Vec2(x, y0), Vec2(x, y1)}, false}, "grid");
+  for (double y = y0; y <= y1 + 1e-9; y += g)
+    grid.add(Polyline{{Vec2(x0, y), Vec2(x1, y)}, false}, "grid");
 }
 
 }  // namespace

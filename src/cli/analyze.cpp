@@ -32,12 +32,8 @@ namespace offtrack::cli {
 
 namespace {
 
-/// Most metric samples one analysis may take (as trace's limit on printed samples).
-constexpr double max_samples = 10'000'000;
 /// Default metric sampling step, metres.
 constexpr double default_step_m = 0.05;
-/// Smallest envelope tolerance accepted, metres: ten units of the Clipper grid.
-constexpr double min_tolerance_m = 10.0 / geom::kEnvelopeScale;
 
 struct AnalyzeOptions {
   std::string vehicle, path, units, output = "-";
@@ -166,24 +162,12 @@ int run(const AnalyzeOptions& o) {
   io::check_against(pf, vf.vehicle);
   const io::Units units = choose_units(o.units, pf.units);
   const double to_m = io::metres_per(units);
-  const double tolerance = require_positive(o.tolerance, "--tolerance", "length in metres");
-  if (tolerance < min_tolerance_m)
-    throw io::InputError({}, "--tolerance",
-                         fmt::format("must be at least {} m (got {})",
-                                     io::format_number(min_tolerance_m), o.tolerance));
+  const double tolerance = require_envelope_tolerance(o.tolerance);
   const double step_m = o.step_option && o.step_option->count() > 0
                             ? require_positive(o.step, "--step", "length") * to_m
                             : default_step_m;
   const double length = pf.path.length();
-  const double count = std::floor(length / step_m) + 2;
-  if (!(count <= max_samples)) {
-    const std::string n =
-        count < 1e15 ? fmt::format("{:.0f}", count) : fmt::format("{:.3g}", count);
-    throw io::InputError(
-        {}, "--step",
-        fmt::format("step too small: {} samples exceed the limit of {:.0f}", n, max_samples),
-        fmt::format("the path is {} {} long", length / to_m, io::name(units)));
-  }
+  check_sample_count(length, step_m, units);
 
   io::AtomicOutput out(o.output, {o.vehicle, o.path});
 

@@ -30,9 +30,6 @@ namespace offtrack::cli {
 
 namespace {
 
-/// Smallest envelope tolerance accepted, metres: ten units of the Clipper grid.
-constexpr double min_tolerance_m = 10.0 / geom::kEnvelopeScale;
-
 struct EnvelopeOptions {
   std::string vehicle, path, units, output = "-";
   double tolerance = 0.005;
@@ -58,11 +55,7 @@ int run(const EnvelopeOptions& o) {
   io::check_against(pf, vf.vehicle);
   const io::Units units = choose_units(o.units, pf.units);
   const double to_m = io::metres_per(units);
-  const double tolerance = require_positive(o.tolerance, "--tolerance", "length in metres");
-  if (tolerance < min_tolerance_m)
-    throw io::InputError({}, "--tolerance",
-                         fmt::format("must be at least {} m (got {})",
-                                     io::format_number(min_tolerance_m), o.tolerance));
+  const double tolerance = require_envelope_tolerance(o.tolerance);
 
   io::AtomicOutput out(o.output, {o.vehicle, o.path});
 

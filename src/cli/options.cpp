@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "geom/swept.hpp"
 #include "io/error.hpp"
+#include "io/number.hpp"
 
 namespace offtrack::cli {
 
@@ -19,6 +21,26 @@ io::Units choose_units(const std::string& text, io::Units fallback) {
   if (text.empty()) return fallback;
   if (auto u = io::parse_units(text)) return *u;
   throw io::InputError({}, "--units", fmt::format("must be m or ft (got {})", text));
+}
+
+void check_sample_count(double length_m, double step_m, io::Units units) {
+  const double count = std::floor(length_m / step_m) + 2;
+  if (count <= max_samples) return;
+  const std::string n = count < 1e15 ? fmt::format("{:.0f}", count) : fmt::format("{:.3g}", count);
+  throw io::InputError(
+      {}, "--step",
+      fmt::format("step too small: {} samples exceed the limit of {:.0f}", n, max_samples),
+      fmt::format("the path is {} {} long", length_m / io::metres_per(units), io::name(units)));
+}
+
+double require_envelope_tolerance(double metres) {
+  constexpr double min_tolerance_m = 10.0 / geom::kEnvelopeScale;
+  require_positive(metres, "--tolerance", "length in metres");
+  if (metres < min_tolerance_m)
+    throw io::InputError(
+        {}, "--tolerance",
+        fmt::format("must be at least {} m (got {})", io::format_number(min_tolerance_m), metres));
+  return metres;
 }
 
 void warn(std::string_view message) {

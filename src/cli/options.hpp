@@ -16,6 +16,17 @@ double require_positive(double value, std::string_view option, std::string_view 
 /// The units named by `--units` (`text`, "m" or "ft"), or `fallback` when `text` is empty.
 io::Units choose_units(const std::string& text, io::Units fallback);
 
+/// Most samples one command may print (documented in templates/README.md).
+inline constexpr double max_samples = 10'000'000;
+
+/// Throws io::InputError naming `--step` when sampling `length_m` every `step_m` metres would
+/// exceed max_samples (the message gives the count and the path length in `units`).
+void check_sample_count(double length_m, double step_m, io::Units units);
+
+/// The envelope tolerance given by `--tolerance` (metres): positive, finite and at least ten units
+/// of the envelope's integer grid (geom::kEnvelopeScale), else io::InputError.
+double require_envelope_tolerance(double metres);
+
 /// Prints "offtrack: warning: MESSAGE" on stderr.
 void warn(std::string_view message);
 /// Prints "offtrack: note: MESSAGE" on stderr.

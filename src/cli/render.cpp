@@ -54,7 +54,8 @@ std::string describe_maneuver(const io::TemplateFile& t) {
     const geom::DesignTurn& d = *t.design_turn;
     const geom::Segment& arc = t.path.segment(1);
     return fmt::format("{:.0f}° {} turn, outer front wheel on R {} (CTR {})", geom::deg(d.angle),
-                       d.left ? "left" : "right", render::format_length(d.outer_wheel_radius, t.units),
+                       d.left ? "left" : "right",
+                       render::format_length(d.outer_wheel_radius, t.units),
                        render::format_length(1 / std::abs(arc.kappa_from), t.units));
   }
   std::string out;
@@ -88,6 +89,15 @@ std::string default_output(const std::string& file) {
 int run(const RenderArgs& a) {
   const io::TemplateFile t = io::read_template(a.file);
   const std::string output = a.output.empty() ? default_output(a.file) : a.output;
+  // Before anything else about the output (its extension, the work): never an input. The atomic
+  // writer checks again at the end; this one fails fast, with the clearer message, for
+  // `-o TEMPLATE.toml`.
+  for (const std::string& input : {a.file, t.vehicle_file, t.maneuver_file}) {
+    std::error_code ec;
+    if (!input.empty() && std::filesystem::equivalent(output, input, ec) && !ec)
+      throw io::InputError({}, "-o", fmt::format("refusing to overwrite input file '{}'", input),
+                           "choose another output file");
+  }
   const render::Format format = render::format_for_path(output, "-o");
 
   // Style, paper, orientation, scale: command line over the file over the defaults.
@@ -105,10 +115,20 @@ int run(const RenderArgs& a) {
   if (!style_choice) {
     style_path = render::find_style("aashto", styles_dir);
   } else {
+    // A style file named in the template is relative to the template, like its other files.
+    std::string name = style_choice->value;
+    const bool is_path =
+        name.find('/') != std::string::npos || (name.size() > 5 && name.ends_with(".toml"));
+    if (is_path && !style_choice->where.file.empty() && std::filesystem::path(name).is_relative())
+      name = (std::filesystem::path(t.file).parent_path() / name).lexically_normal().string();
     try {
-      style_path = render::find_style(style_choice->value, styles_dir);
+      style_path = render::find_style(name, styles_dir);
     } catch (const io::InputError& e) {
-      throw io::InputError(style_choice->where, style_choice->key, e.message(), e.hint());
+      // Keep the missing file's name: the error is re-located at the key that named it.
+      const std::string message = e.where().file.empty()
+                                      ? e.message()
+                                      : fmt::format("{} ('{}')", e.message(), e.where().file);
+      throw io::InputError(style_choice->where, style_choice->key, message, e.hint());
     }
   }
   const render::Style style = render::read_style(style_path);
@@ -125,10 +145,10 @@ int run(const RenderArgs& a) {
   }
   render::validate(page);
   if (format == render::Format::png) render::validate_dpi(a.dpi, page, "--dpi");
-  const double tolerance = require_positive(a.tolerance, "--tolerance", "length in metres");
+  const double tolerance = require_envelope_tolerance(a.tolerance);
 
   // The output may not overwrite any of these (checked by the atomic writer).
-  const std::vector<std::string> inputs{a.file, t.vehicle_file, t.maneuver_file};
+  const std::vector<std::string> inputs{a.file, t.vehicle_file, t.maneuver_file, style_path};
 
   geom::SolveOptions so;
   so.initial_headings = t.unit_headings;
@@ -196,8 +216,9 @@ Command add_render(CLI::App& parent) {
                   "Output file; the format follows the extension (.pdf .svg .png). Default: the "
                   "template's name with .pdf, in the current directory");
   app->add_option("--style", args->style, "Style name (styles/NAME.toml) or style file");
-  app->add_option("--scale", args->scale, "Scale: 1:N or 1in=Nft (default: the template's, or "
-                                          "the largest standard scale that fits)");
+  app->add_option("--scale", args->scale,
+                  "Scale: 1:N or 1in=Nft (default: the template's, or "
+                  "the largest standard scale that fits)");
   app->add_option("--paper", args->paper, "Paper: A4..A0, ANSI A..E, Letter, Tabloid");
   app->add_option("--orientation", args->orientation, "landscape or portrait");
   app->add_option("--dpi", args->dpi, "PNG resolution, 30 to 1200 (default 150)");

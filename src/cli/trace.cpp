@@ -28,9 +28,6 @@ namespace offtrack::cli {
 
 namespace {
 
-/// Most samples one trace may print (documented in templates/README.md).
-constexpr double max_samples = 10'000'000;
-
 struct TraceOptions {
   std::string vehicle, path, method = "adaptive", units, format = "csv", output = "-";
   double step = 1.0;
@@ -83,15 +80,7 @@ int run(const TraceOptions& o) {
 
   const double length = pf.path.length();
   const double step_m = step * to_m;
-  const double count = std::floor(length / step_m) + 2;
-  if (!(count <= max_samples)) {
-    const std::string n =
-        count < 1e15 ? fmt::format("{:.0f}", count) : fmt::format("{:.3g}", count);
-    throw io::InputError(
-        {}, "--step",
-        fmt::format("step too small: {} samples exceed the limit of {:.0f}", n, max_samples),
-        fmt::format("the path is {} {} long", length / to_m, io::name(units)));
-  }
+  check_sample_count(length, step_m, units);
 
   // Open the output before the work: refusing to overwrite an input should not wait for a solve.
   io::AtomicOutput out(o.output, {o.vehicle, o.path});

@@ -247,39 +247,24 @@ std::uint64_t morton(std::uint32_t x, std::uint32_t y) {
 
 constexpr std::size_t kLeafPieces = 64;  ///< pieces unioned in one Clipper call at the leaves
 
-/// Union of paths[lo, hi) by halves: neighbouring pieces overlap heavily (each long body edge
-/// overlaps ~ length/step others), so a flat union pays for every crossing; merging halves
+/// Union of paths[lo, hi) by halves, into `out` (ClipperLib::Paths for the inner levels, a
+/// PolyTree of outers and holes at the top): neighbouring pieces overlap heavily (each long body
+/// edge overlaps ~ length/step others), so a flat union pays for every crossing; merging halves
 /// whose outlines only meet along their common border keeps the work near O(n log n).
-void union_paths(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi, ClipperLib::Paths& out) {
+template <class Out>
+void union_range(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi, Out& out) {
   ClipperLib::Clipper c;
   if (hi - lo <= kLeafPieces) {
     for (std::size_t i = lo; i < hi; ++i) c.AddPath(paths[i], ClipperLib::ptSubject, true);
   } else {
     const std::size_t mid = lo + (hi - lo) / 2;
     ClipperLib::Paths a, b;
-    union_paths(paths, lo, mid, a);
-    union_paths(paths, mid, hi, b);
+    union_range(paths, lo, mid, a);
+    union_range(paths, mid, hi, b);
     c.AddPaths(a, ClipperLib::ptSubject, true);
     c.AddPaths(b, ClipperLib::ptSubject, true);
   }
   c.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-}
-
-/// The top-level union, as a tree of outers and holes.
-void union_tree(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi,
-                ClipperLib::PolyTree& tree) {
-  ClipperLib::Clipper c;
-  if (hi - lo <= kLeafPieces) {
-    for (std::size_t i = lo; i < hi; ++i) c.AddPath(paths[i], ClipperLib::ptSubject, true);
-  } else {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    ClipperLib::Paths a, b;
-    union_paths(paths, lo, mid, a);
-    union_paths(paths, mid, hi, b);
-    c.AddPaths(a, ClipperLib::ptSubject, true);
-    c.AddPaths(b, ClipperLib::ptSubject, true);
-  }
-  c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
 }
 
 /// Rings whose mean width (2 area / perimeter) is below a few integer units are artefacts of
@@ -565,7 +550,7 @@ std::vector<PolygonWithHoles> union_pieces(const std::vector<Ring>& pieces, doub
   sorted.reserve(paths.size());
   for (const auto& o : order) sorted.push_back(std::move(paths[o.second]));
   ClipperLib::PolyTree tree;
-  union_tree(sorted, 0, sorted.size(), tree);
+  union_range(sorted, 0, sorted.size(), tree);
 
   std::vector<IntPolygon> polys;
   collect(tree, polys);

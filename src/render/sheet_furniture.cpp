@@ -142,9 +142,9 @@ void add_sheet_furniture(Scene& scene, const SheetInput& in, const PageSetup& pa
     add_wrapped("Max articulation: " + angle(most), "title_block");
   }
   add_wrapped("Max steering angle (bicycle model): " + angle(m.max_steer), "title_block");
-  add_wrapped(fmt::format("Scale {} · {} {} · {}", pl.scale.label(), page.paper.name,
-                          page.orientation == Orientation::landscape ? "landscape" : "portrait",
-                          io::name(u)),
+  add_wrapped(fmt::format("Scale {}; lengths in {}", pl.scale.label(), io::name(u)), "title_block");
+  add_wrapped(fmt::format("Paper {} {}", page.paper.name,
+                          page.orientation == Orientation::landscape ? "landscape" : "portrait"),
               "title_block");
   add_wrapped("Source: " + in.source, "legend");
   add_wrapped(fmt::format("offtrack {} · kinematic bicycle model: low speed, no tyre slip",

@@ -299,7 +299,8 @@ TEST_CASE("cli.render.drawing_does_not_fit") {
   const auto [code, text] = shell("pdftotext " + shell_quote(out) + " -");
   CHECK(code == 0);
   CHECK_THAT(text, Catch::Contains("A4 landscape"));
-  CHECK(text.find("Scale 1:50 ") == std::string::npos);  // --fit chose another scale
+  CHECK(text.find("Scale 1:50;") == std::string::npos);  // --fit chose another scale
+  CHECK_THAT(text, Catch::Contains("Scale 1:"));
 }
 
 TEST_CASE("cli.render.output_would_overwrite_input") {

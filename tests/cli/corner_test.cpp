@@ -1,0 +1,113 @@
+// cli.corner: `offtrack corner` output, oracles and exit codes.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <regex>
+
+#include "geom/corner.hpp"
+#include "run.hpp"
+
+using offtrack::test::run;
+using offtrack::test::source_file;
+using offtrack::test::TempDir;
+
+namespace {
+
+const std::string bus = source_file("templates/vehicles/city-bus-metric.toml");
+
+std::string vehicle(double wheelbase, double front_overhang, double length, double width,
+                    const char* units = "m") {
+  return "name = 'box'\nunits = '" + std::string(units) +
+         "'\nsource = 'test'\n[[unit]]\nwheelbase = " + std::to_string(wheelbase) +
+         "\nfront_overhang = " + std::to_string(front_overhang) +
+         "\nlength = " + std::to_string(length) + "\nwidth = " + std::to_string(width) +
+         "\ntrack = " + std::to_string(width) + "\n";
+}
+
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+  std::smatch m;
+  REQUIRE(std::regex_search(json, m, re));
+  return std::stod(m[1]);
+}
+
+}  // namespace
+
+TEST_CASE("cli.corner.json_keys") {
+  TempDir tmp;
+  const auto r = run(tmp, {"corner", "--vehicle", bus, "--angle", "90", "--json"});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  for (const char* key :
+       {"\"angle\": 90", "\"units\": \"m\"", "\"supported\": true", "\"lane_width\": ",
+        "\"distinguished\": {", "\"entry_distance\": ", "\"centre\": [", "\"limiting\": {",
+        "\"inner_wheel\": [", "\"trade_off\": [", "\"exit_backing\": ", "\"rear_overhang\": 2.5"})
+    CHECK_THAT(r.out, Catch::Contains(key));
+  // The library's answer, to the printed precision.
+  const double w = json_number(r.out, "lane_width");
+  CHECK(w ==
+        Approx(offtrack::geom::narrowest_equal_lanes(offtrack::geom::pi / 2, {2.5, 9.7, 2.6}).width)
+            .epsilon(1e-15));
+}
+
+TEST_CASE("cli.corner.axle_at_rear_end_matches_6_12") {
+  // No rear overhang: the distinguished trajectory is A–M's simple turn with the outer side on the
+  // rays, so the equal lane width w solves Y(X = w) = w of (6.12) extended to width (L = D, W = B).
+  TempDir tmp;
+  const auto v = tmp.write("v.toml", vehicle(6.0, 1.5, 7.5, 2.0));
+  const auto r = run(tmp, {"corner", "--vehicle", v, "--angle", "90", "--json"});
+  REQUIRE(r.code == 0);
+  const double w = json_number(r.out, "lane_width");
+  CHECK(std::abs(offtrack::geom::simple_turn_min_from_width(7.5, 2.0, w) - w) < 1e-9);
+}
+
+TEST_CASE("cli.corner.table_and_units") {
+  TempDir tmp;
+  const auto m = run(tmp, {"corner", "--vehicle", bus, "--angle", "120"});
+  REQUIRE(m.code == 0);
+  CHECK_THAT(m.out, Catch::Contains("narrowest equal lanes: "));
+  CHECK_THAT(m.out, Catch::Contains("exit, backing (m)"));
+  const auto ft =
+      run(tmp, {"corner", "--vehicle", bus, "--angle", "120", "--units", "ft", "--json"});
+  const auto me = run(tmp, {"corner", "--vehicle", bus, "--angle", "120", "--json"});
+  REQUIRE(ft.code == 0);
+  CHECK_THAT(ft.out, Catch::Contains("\"units\": \"ft\""));
+  CHECK(json_number(ft.out, "lane_width") * 0.3048 ==
+        Approx(json_number(me.out, "lane_width")).epsilon(1e-14));
+}
+
+TEST_CASE("cli.corner.unsupported_sharp_corner_is_a_result") {
+  // 30 degrees, a wide body with its axle near the rear: A–M's prescription fails (an inner corner
+  // crosses the outer boundary); exit 0 with supported = false and a warning.
+  TempDir tmp;
+  const auto v = tmp.write("v.toml", vehicle(8.0, 3.0, 11.5, 2.5));
+  const auto r = run(tmp, {"corner", "--vehicle", v, "--angle", "30", "--json"});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("\"supported\": false"));
+  CHECK_THAT(r.out, Catch::Contains("\"lane_width\": null"));
+  CHECK_THAT(r.err, Catch::Contains("offtrack: warning: "));
+}
+
+TEST_CASE("cli.corner.bad_input_exits_2") {
+  TempDir tmp;
+  for (const char* angle : {"0", "180", "-10", "200", "nan"}) {
+    const auto r = run(tmp, {"corner", "--vehicle", bus, "--angle", angle});
+    INFO("angle " << angle << " stderr " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--angle"));
+    CHECK(r.out.empty());
+  }
+  const auto two =
+      run(tmp, {"corner", "--vehicle", source_file("templates/vehicles/sayers-table1.toml"),
+                "--angle", "90"});
+  CHECK(two.code == 2);
+  CHECK_THAT(two.err, Catch::Contains("single rigid unit"));
+  const auto missing = run(tmp, {"corner", "--vehicle", tmp.path("none.toml"), "--angle", "90"});
+  CHECK(missing.code == 2);
+  const auto noangle = run(tmp, {"corner", "--vehicle", bus});
+  CHECK(noangle.code == 2);
+  // Body ending ahead of the rear axle.
+  const auto v = tmp.write("v.toml", vehicle(8.0, 1.0, 7.0, 2.5));
+  const auto ahead = run(tmp, {"corner", "--vehicle", v, "--angle", "90"});
+  CHECK(ahead.code == 2);
+  CHECK_THAT(ahead.err, Catch::Contains("within the body"));
+}

@@ -25,7 +25,7 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-svg cairo-png)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
-pkg_check_modules(DXFLIB IMPORTED_TARGET dxflib)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 # Warnings are applied privately to our own targets only.
 add_library(offtrack_warnings INTERFACE)

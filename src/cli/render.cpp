@@ -199,6 +199,7 @@ int run(const RenderArgs& a) {
   report_events(traj, t.units);
   render::RenderOptions ro;
   ro.dpi = a.dpi;
+  ro.units = t.units;  // DXF model space in the sheet's units
   ro.title = t.title;
   ro.subject = in.maneuver;
   ro.creator = fmt::format("offtrack {}", OFFTRACK_VERSION);
@@ -209,11 +210,11 @@ int run(const RenderArgs& a) {
 Command add_render(CLI::App& parent) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* app = parent.add_subcommand(
-      "render", "Draw a true-scale turning template (PDF, SVG or PNG) from a template file.");
+      "render", "Draw a true-scale turning template (PDF, SVG, PNG, or DXF for CAD) from a template file.");
   app->add_option("template", args->file, "Template definition (TOML, see templates/README.md)")
       ->required();
   app->add_option("-o,--output", args->output,
-                  "Output file; the format follows the extension (.pdf .svg .png). Default: the "
+                  "Output file; the format follows the extension (.pdf .svg .png .dxf). Default: the "
                   "template's name with .pdf, in the current directory");
   app->add_option("--style", args->style, "Style name (styles/NAME.toml) or style file");
   app->add_option("--scale", args->scale,

@@ -568,6 +568,8 @@ std::string draw_with_cairo(const Scene& scene, const Style& style, const PageSe
       cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_MM);
       device_per_mm = 1;
       break;
+    case Format::dxf:
+      throw std::logic_error("DXF is not a Cairo format (render() sends it to dxf_backend)");
     case Format::png:
       surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, png_pixels(w, options.dpi),
                                                png_pixels(h, options.dpi)));

@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.hpp"
 #include "render/cairo_backend.hpp"
+#include "render/dxf_backend.hpp"
 
 namespace offtrack::render {
 
@@ -23,8 +24,9 @@ Format format_for_path(const std::string& path, const std::string& key) {
   if (ext == "pdf") return Format::pdf;
   if (ext == "svg") return Format::svg;
   if (ext == "png") return Format::png;
+  if (ext == "dxf") return Format::dxf;
   throw io::InputError({}, key, fmt::format("cannot tell the output format of \"{}\"", path),
-                       "name the file .pdf, .svg or .png");
+                       "name the file .pdf, .svg or .png (or .dxf for CAD)");
 }
 
 void validate_dpi(double dpi, const PageSetup& page, const std::string& key) {
@@ -127,6 +129,7 @@ std::string render_to_memory(const Scene& scene, const Style& style, const PageS
     throw io::InputError({}, "scale",
                          fmt::format("scale must be positive (got {})", placement.scale.label()));
   validate(scene, style);
+  if (format == Format::dxf) return detail::draw_with_dxf(scene, style, page, placement, options);
   const std::lock_guard<std::mutex> lock(render_mutex());
   return detail::draw_with_cairo(scene, style, page, placement, format, options);
 }

@@ -17,13 +17,18 @@
 // FreeType, never fontconfig); PDF dates are SOURCE_DATE_EPOCH (seconds since 1970, UTC) when set,
 // else 2000-01-01T00:00:00Z; numbers are formatted locale-independently by Cairo.
 //
-// Thread safety: renders are serialised by an internal mutex (the shared FreeType faces).
+// DXF (dxf_backend.hpp) is a CAD drawing, not a sheet: the world layers at full size in model
+// space, in metres or feet (RenderOptions::units; header $INSUNITS), paper-sized things (text,
+// dashes, arrowheads) at the placement's scale; paper layers are left out. Byte-reproducible too.
+//
+// Thread safety: Cairo renders are serialised by an internal mutex (the shared FreeType faces).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "io/error.hpp"
+#include "io/units.hpp"
 #include "render/paper.hpp"
 #include "render/scale.hpp"
 #include "render/scene.hpp"
@@ -31,10 +36,10 @@
 
 namespace offtrack::render {
 
-enum class Format { pdf, svg, png };
+enum class Format { pdf, svg, png, dxf };
 
-/// The format for a file name's extension (".pdf", ".svg", ".png", case-insensitive). Throws
-/// io::InputError at `key` naming the supported extensions otherwise.
+/// The format for a file name's extension (".pdf", ".svg", ".png", ".dxf", case-insensitive).
+/// Throws io::InputError at `key` naming the supported extensions otherwise.
 Format format_for_path(const std::string& path, const std::string& key = {});
 
 /// PNG resolution range, dots per inch (inclusive).
@@ -44,9 +49,10 @@ inline constexpr int max_png_pixels = 32767;
 
 struct RenderOptions {
   double dpi = 150;                  ///< PNG only; [min_dpi, max_dpi]
-  std::string title;                 ///< PDF /Title (and nothing else)
-  std::string subject;               ///< PDF /Subject
+  std::string title;                 ///< PDF /Title; DXF: a TEXT on the "title" layer
+  std::string subject;               ///< PDF /Subject; DXF: likewise
   std::string creator = "offtrack";  ///< PDF /Creator
+  io::Units units = io::Units::m;    ///< DXF only: model-space units (metres or feet)
 };
 
 /// Throws io::InputError (at `key`, e.g. "--dpi") if `dpi` is outside [min_dpi, max_dpi] or the

@@ -1,0 +1,330 @@
+// The DXF backend, read back with a real reader: ezdxf (python3-ezdxf), including its auditor.
+// Lengths in the file are drawing units: metres, or feet (1 ft = 0.3048 m) for Units::ft.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "demo_scene.hpp"
+#include "render/dxf_backend.hpp"
+#include "render/render.hpp"
+#include "tools.hpp"
+
+using namespace offtrack::render;
+using namespace offtrack::render::test;
+using offtrack::io::Units;
+
+namespace {
+
+const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
+
+Style style_named(const std::string& name) {
+  return read_style(find_style(name, styles_dir));
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// A python3 that has ezdxf: the one on PATH, else Debian's (python3-ezdxf installs there).
+const std::string& ezdxf_python() {
+  static const std::string found = [] {
+    for (const char* py : {"python3", "/usr/bin/python3"})
+      if (run(std::string(py) + " -c 'import ezdxf' >/dev/null 2>&1").exit_code == 0) return py;
+    return "";
+  }();
+  return found;
+}
+
+/// Loads `file` with ezdxf as `doc` (modelspace `msp`), requires that ezdxf's auditor finds no
+/// errors, then runs `checks` (python; failed asserts print their message). Returns the exit
+/// status: 0 when every assertion held.
+int check_dxf(const std::string& file, const std::string& checks) {
+  INFO("the DXF tests need python3-ezdxf");
+  REQUIRE(!ezdxf_python().empty());
+  const std::string program = R"(
+import sys, math, ezdxf
+doc = ezdxf.readfile(sys.argv[1])
+msp = doc.modelspace()
+auditor = doc.audit()
+assert not auditor.has_errors, [str(e.message) for e in auditor.errors]
+def near(a, b, tol=1e-6):
+    return abs(a - b) <= tol
+def on(layer, kind):
+    return [e for e in msp if e.dxftype() == kind and e.dxf.layer == layer]
+)" + checks;
+  const Run r =
+      run(ezdxf_python() + " -c " + shell_quote(program) + " " + shell_quote(file) + " 2>&1");
+  if (r.exit_code != 0) UNSCOPED_INFO(r.out);
+  return r.exit_code;
+}
+
+PageSetup a4() {
+  return PageSetup{parse_paper("A4"), Orientation::landscape, {}};
+}
+
+/// Known geometry: a polyline, a closed polyline, a circle, an arc, text, and a paper layer.
+Scene known_scene() {
+  Scene s;
+  s.layer("paths").add(Polyline{{Vec2(3, 7), Vec2(13, 7), Vec2(13.5, -2.25)}}, "lead_path");
+  s.layer("paths").add(Polyline{{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)}, true}, "curve");
+  s.layer("marks").add(Circle{Vec2(-4, 2), 2.5}, "turn_centre");
+  s.layer("marks").add(Arc{Vec2(0, 0), 3.0, offtrack::geom::rad(90), offtrack::geom::rad(0)},
+                       "angle_marks");
+  s.layer("my layer/1")
+      .add(Text{Vec2(-1, -17), "START 90°", HAlign::left, VAlign::top, 0, 7.0}, "legend");
+  s.layer("notes").add(Text{Vec2(0, -20), "A\nB", HAlign::left, VAlign::top, 0, 10.0}, "legend");
+  s.layer("sheet", Space::paper)
+      .add(Polyline{{Vec2(10, 10), Vec2(100, 10)}}, "title_block")
+      .add(Text{Vec2(20, 20), "TITLE BLOCK", HAlign::left, VAlign::baseline, 0, std::nullopt},
+           "title_text");
+  return s;
+}
+
+std::string render_known(const TempDir& dir, Units units, const Style& style) {
+  const Scene scene = known_scene();
+  const PageSetup page = a4();
+  RenderOptions opt;
+  opt.units = units;
+  opt.title = "Known scene";
+  const std::string path = dir.file(units == Units::ft ? "known-ft.dxf" : "known-m.dxf");
+  render(scene, style, page,
+         place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::dxf, path,
+         opt);
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("render.dxf.layers_and_geometry_in_metres") {
+  TempDir dir("dxf-m");
+  const std::string path = render_known(dir, Units::m, style_named("aashto"));
+  CHECK(check_dxf(path, R"(
+assert doc.dxfversion == 'AC1015', doc.dxfversion
+assert doc.header['$INSUNITS'] == 6, doc.header['$INSUNITS']
+assert doc.header['$MEASUREMENT'] == 1
+for name in ('paths', 'marks', 'my_layer_1', 'title'):
+    assert name in doc.layers, name
+assert 'sheet' not in doc.layers, 'paper layers are not written'
+assert not [e for e in msp if e.dxf.layer == 'sheet']
+lead = on('paths', 'LWPOLYLINE')
+assert len(lead) == 2, len(lead)
+pts = list(lead[0].get_points('xy'))
+want = [(3, 7), (13, 7), (13.5, -2.25)]
+assert len(pts) == 3 and all(near(p[0], w[0]) and near(p[1], w[1]) for p, w in zip(pts, want)), pts
+assert not lead[0].closed and lead[1].closed
+assert lead[0].dxf.linetype == 'OT_lead_path', lead[0].dxf.linetype
+assert lead[0].dxf.lineweight == 18, lead[0].dxf.lineweight
+c = on('marks', 'CIRCLE')
+assert len(c) == 1 and near(c[0].dxf.radius, 2.5) and near(c[0].dxf.center.x, -4), c
+a = on('marks', 'ARC')
+assert len(a) == 1 and near(a[0].dxf.radius, 3) and near(a[0].dxf.start_angle, 0) and near(a[0].dxf.end_angle, 90)
+t = on('my_layer_1', 'TEXT')
+assert len(t) == 1 and t[0].dxf.text == 'START 90\\U+00B0', t[0].dxf.text
+from ezdxf.lldxf.encoding import decode_dxf_unicode
+assert decode_dxf_unicode(t[0].dxf.text) == 'START 90\u00b0'
+assert near(t[0].dxf.insert.x, -1) and near(t[0].dxf.align_point.y, -17)
+# 7 pt at 1:200: em 7 * 25.4 / 72 mm = 2.469 mm -> 0.4939 m; the TEXT height is its cap height.
+assert near(t[0].dxf.height, 7 * 25.4 / 72 * 0.2 / 1000 * 1493 / 2048 * 1000, 1e-9), t[0].dxf.height
+# Two lines, top-aligned: baselines one cap height and then 1.2 em below the anchor.
+em = 10 * 25.4 / 72 * 0.2
+ab = on('notes', 'TEXT')
+assert [e.dxf.text for e in ab] == ['A', 'B']
+assert near(ab[0].dxf.insert.y, -20 - 1493 / 2048 * em) and near(ab[1].dxf.insert.y, ab[0].dxf.insert.y - 1.2 * em)
+assert all(near(e.dxf.insert.x, 0) for e in ab)
+titles = [e.plain_text() for e in on('title', 'TEXT')]
+assert 'Known scene' in titles and any('1:200' in x for x in titles), titles
+assert 'TITLE BLOCK' not in titles
+)") == 0);
+}
+
+TEST_CASE("render.dxf.feet_scale_every_length") {
+  TempDir dir("dxf-ft");
+  const std::string path = render_known(dir, Units::ft, style_named("aashto"));
+  CHECK(check_dxf(path, R"(
+assert doc.header['$INSUNITS'] == 2, doc.header['$INSUNITS']
+assert doc.header['$MEASUREMENT'] == 0
+ft = 0.3048
+pts = list(on('paths', 'LWPOLYLINE')[0].get_points('xy'))
+want = [(3, 7), (13, 7), (13.5, -2.25)]
+assert all(near(p[0], w[0] / ft) and near(p[1], w[1] / ft) for p, w in zip(pts, want)), pts
+c = on('marks', 'CIRCLE')[0]
+assert near(c.dxf.radius, 2.5 / ft) and near(c.dxf.center.y, 2 / ft)
+# The lead path's dashes [10, 1.5, 1.5, 1.5] mm at 1:200 are 2.9 m long in all.
+tags = doc.linetypes.get('OT_lead_path').pattern_tags.tags
+total = [t.value for t in tags if t.code == 40]
+dashes = [t.value for t in tags if t.code == 49]
+assert len(total) == 1 and near(total[0], 2.9 / ft), total
+want = [2.0, -0.3, 0.3, -0.3]
+assert len(dashes) == 4 and all(near(d, w / ft) for d, w in zip(dashes, want)), dashes
+)") == 0);
+}
+
+TEST_CASE("render.dxf.demo_scene_passes_the_audit_in_every_style") {
+  TempDir dir("dxf-demo");
+  const PageSetup page = a4();
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  for (const char* name : {"aashto", "report", "draft"}) {
+    INFO(name);
+    const std::string path = dir.file(std::string(name) + ".dxf");
+    render(scene, style_named(name), page, pl, Format::dxf, path);
+    CHECK(check_dxf(path, "style = '" + std::string(name) + "'\n" + R"(
+for name in ('envelope', 'paths', 'marks', 'dimensions', 'vehicle', 'title'):
+    assert name in doc.layers, name
+kinds = {e.dxftype() for e in msp}
+for k in ('LWPOLYLINE', 'CIRCLE', 'ARC', 'TEXT', 'LINE', 'SOLID'):
+    assert k in kinds, (k, kinds)
+labels = [e.plain_text() for e in on('dimensions', 'TEXT')]
+assert 'R 12.80 m' in labels and '8.50 m' in labels, labels
+# The envelope's Hatch item (1 mm at 1:200 = 0.2 m apart) stays inside its 3 x 2 m rectangle at
+# (-6, -12); the draft style also hatches the whole envelope polygon.
+hatch = [e for e in on('envelope', 'LINE')]
+assert hatch
+for e in hatch if style != 'draft' else []:
+    for p in (e.dxf.start, e.dxf.end):
+        assert -7.5 - 1e-9 <= p.x <= -4.5 + 1e-9 and -13 - 1e-9 <= p.y <= -11 + 1e-9, p
+)") == 0);
+  }
+  // A dark-stroked style writes black as ACI 7; the report style's colours carry true colour.
+  const std::string report = dir.file("report.dxf");
+  CHECK(check_dxf(report, R"(
+coloured = [e for e in msp if e.dxf.hasattr('true_color')]
+assert coloured, 'report style has colours'
+)") == 0);
+}
+
+TEST_CASE("render.dxf.bytes_are_reproducible") {
+  TempDir dir("dxf-bytes");
+  const PageSetup page = a4();
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  const Style style = style_named("aashto");
+  RenderOptions opt;
+  opt.title = "WB-67";
+  const std::string a = render_to_memory(scene, style, page, pl, Format::dxf, opt);
+  const std::string b = render_to_memory(scene, style, page, pl, Format::dxf, opt);
+  CHECK(a == b);
+  const std::string path = dir.file("demo.dxf");
+  render(scene, style, page, pl, Format::dxf, path, opt);
+  CHECK(read_bytes(path) == a);
+  CHECK(a.substr(0, 20).find("SECTION") != std::string::npos);
+  CHECK(a.size() > 10000);
+  CHECK(a.substr(a.size() - 8) == "  0\nEOF\n");
+}
+
+TEST_CASE("render.dxf.extension_selects_dxf") {
+  CHECK(format_for_path("out/WB-67.dxf") == Format::dxf);
+  CHECK(format_for_path("A.DXF") == Format::dxf);
+}
+
+TEST_CASE("render.dxf.colours_lineweights_names") {
+  using namespace offtrack::render::detail;
+  CHECK(nearest_aci(Rgba{0, 0, 0, 255}) == 7);
+  CHECK(nearest_aci(Rgba{255, 255, 255, 255}) == 7);
+  CHECK(nearest_aci(Rgba{255, 0, 0, 255}) == 1);
+  CHECK(nearest_aci(Rgba{0, 0, 255, 128}) == 5);
+  CHECK(nearest_aci(Rgba{128, 128, 128, 255}) == 8);
+  CHECK(nearest_aci(Rgba{255, 127, 0, 255}) == 30);
+  CHECK(dxf_lineweight(0.25) == 25);
+  CHECK(dxf_lineweight(0.18) == 18);
+  CHECK(dxf_lineweight(0.36) == 35);
+  CHECK(dxf_lineweight(5.0) == 211);
+  CHECK(dxf_name("front overhang/path") == "front_overhang_path");
+  CHECK(dxf_name("A-b_9") == "A-b_9");
+  CHECK(dxf_name("") == "layer");
+}
+
+TEST_CASE("render.dxf.aci_palette_matches_ezdxf") {
+  // Every colour of the hue/shade block (ACI 10-248) maps back to its own index (or to the
+  // lowest index with the same RGB): our palette agrees with ezdxf's. Pastel shades 3, 7 and 9
+  // are left out: there ezdxf 0.18's table is off by one here and there and has a few entries
+  // that break the palette's regular pattern (e.g. ACI 147 = #26427e among #26xx4c).
+  REQUIRE(!ezdxf_python().empty());
+  const Run r = run(ezdxf_python() +
+                    " -c 'from ezdxf.colors import DXF_DEFAULT_COLORS as C; print(*C[:249])'");
+  REQUIRE(r.exit_code == 0);
+  std::istringstream in(r.out);
+  std::vector<long> palette;
+  for (long v; in >> v;) palette.push_back(v);
+  REQUIRE(palette.size() == 249);
+  for (std::size_t i = 10; i < palette.size(); ++i) {
+    if (i % 10 == 3 || i % 10 == 7 || i % 10 == 9) continue;
+    std::size_t want = i;
+    for (std::size_t j = 1; j < i; ++j)
+      if (j != 7 && palette[j] == palette[i]) {
+        want = j;
+        break;
+      }
+    const long c = palette[i];
+    const Rgba rgb{static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>((c >> 8) & 255),
+                   static_cast<std::uint8_t>(c & 255), 255};
+    INFO("ACI " << i);
+    CHECK(offtrack::render::detail::nearest_aci(rgb) == static_cast<int>(want));
+  }
+}
+
+TEST_CASE("render.dxf.layer_names_stay_unique") {
+  TempDir dir("dxf-names");
+  Scene s;
+  s.layer("a b").add(Polyline{{Vec2(0, 0), Vec2(1, 0)}}, "curve");
+  s.layer("a_b").add(Polyline{{Vec2(0, 1), Vec2(1, 1)}}, "curve");
+  s.layer("0").add(Polyline{{Vec2(0, 2), Vec2(1, 2)}}, "curve");
+  s.layer("Title").add(Polyline{{Vec2(0, 3), Vec2(1, 3)}}, "curve");
+  const std::string path = dir.file("names.dxf");
+  const PageSetup page = a4();
+  render(s, default_style(), page,
+         place_centred(world_bounds(s), Scale::metric(100), page.drawable()), Format::dxf, path);
+  CHECK(check_dxf(path, R"(
+names = [l.dxf.name for l in doc.layers]
+for n in ('a_b', 'a_b_2', '0_2', 'Title', 'title_2'):
+    assert n in names, (n, names)
+assert len(on('a_b_2', 'LWPOLYLINE')) == 1 and len(on('0_2', 'LWPOLYLINE')) == 1
+)") == 0);
+}
+
+TEST_CASE("render.dxf.fills_translucent_outlined_opaque_hatched") {
+  TempDir dir("dxf-fill");
+  Style style = default_style();
+  style.roles["envelope_fill"].stroke = Rgba{0, 0, 0, 0};
+  style.roles["envelope_fill"].fill = Rgba{0, 0, 0, 31};
+  style.roles["vehicle_wheels"].fill = Rgba{0, 0, 0, 255};
+  Scene s;
+  const Ring square{Vec2(0, 0), Vec2(4, 0), Vec2(4, 4), Vec2(0, 4)};
+  const Ring hole{Vec2(1, 1), Vec2(2, 1), Vec2(2, 2), Vec2(1, 2)};
+  s.layer("envelope").add(Polygon{{square, hole}}, "envelope_fill");
+  s.layer("wheels").add(Polygon{{square, hole}}, "vehicle_wheels");
+  s.layer("wheels").add(Circle{Vec2(10, 0), 1}, "vehicle_wheels");
+  const std::string path = dir.file("fill.dxf");
+  const PageSetup page = a4();
+  render(s, style, page, place_centred(world_bounds(s), Scale::metric(100), page.drawable()),
+         Format::dxf, path);
+  CHECK(check_dxf(path, R"(
+assert not on('envelope', 'HATCH'), 'a translucent fill is not hatched'
+assert len(on('envelope', 'LWPOLYLINE')) == 2, 'but outlined'
+h = on('wheels', 'HATCH')
+assert len(h) == 2 and all(x.dxf.solid_fill == 1 for x in h)
+assert len(h[0].paths) == 2 and len(h[1].paths) == 1
+assert len(on('wheels', 'LWPOLYLINE')) == 2 and len(on('wheels', 'CIRCLE')) == 1
+)") == 0);
+}
+
+TEST_CASE("render.dxf.demo_for_looking_at") {
+  // Writes the demo scene as DXF to $OFFTRACK_DEMO_DIR (if set), for opening in a CAD program.
+  const char* out = std::getenv("OFFTRACK_DEMO_DIR");
+  if (!out) return;
+  const PageSetup page = a4();
+  const Scene scene = demo_scene(page.width_mm(), page.height_mm());
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  for (const char* name : {"aashto", "report", "draft"}) {
+    std::filesystem::create_directories(out);
+    render(scene, style_named(name), page, pl, Format::dxf,
+           std::string(out) + "/demo-" + name + ".dxf");
+  }
+}

@@ -35,34 +35,10 @@ const std::string fig11_template = source_file("templates/sayers/fig11-90.toml")
 const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
 const std::string fig11_maneuver = source_file("templates/maneuvers/sayers-fig11-90.toml");
 
-/// Runs OFFTRACK_BINARY with `args` from the directory `cwd` (run.hpp's run() keeps the test's
-/// working directory); stdout and stderr through files next to `tmp`, as run() does.
+/// Runs OFFTRACK_BINARY with `args` from the directory `cwd`, with an environment prefix `env`.
 RunResult run_in(const TempDir& tmp, const std::string& cwd, const std::vector<std::string>& args,
                  const std::string& env = "") {
-  std::string cmd = "cd ";
-  cmd += shell_quote(cwd);
-  cmd += " && ";
-  cmd += env;
-  cmd += shell_quote(OFFTRACK_BINARY);
-  for (const auto& a : args) {
-    cmd += ' ';
-    cmd += shell_quote(a);
-  }
-  const fs::path out = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stdout");
-  const fs::path err = tmp.dir().parent_path() / (tmp.dir().filename().string() + ".stderr");
-  cmd += " >";
-  cmd += shell_quote(out.string());
-  cmd += " 2>";
-  cmd += shell_quote(err.string());
-  cmd += " </dev/null";
-  const int status = std::system(cmd.c_str());
-  RunResult r;
-  if (status != -1 && WIFEXITED(status)) r.code = WEXITSTATUS(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return run(tmp, args, {cwd, env});
 }
 
 /// Runs the binary from the test's working directory with SOURCE_DATE_EPOCH unset.

@@ -75,10 +75,25 @@ inline std::string shell_quote(const std::string& arg) {
   return q;
 }
 
+/// Where and how to run: a working directory ("" = the test's) and a command prefix for the
+/// environment (e.g. "env -u SOURCE_DATE_EPOCH ").
+struct RunWhere {
+  std::string cwd;
+  std::string env;
+};
+
 /// Runs OFFTRACK_BINARY with `args`; stdout and stderr go through files in `tmp`.
-inline RunResult run(const TempDir& tmp, const std::vector<std::string>& args) {
+inline RunResult run(const TempDir& tmp, const std::vector<std::string>& args,
+                     const RunWhere& where = {}) {
   // Built by appending: GCC 12's -Wrestrict misfires on chains of operator+ here.
-  std::string cmd = shell_quote(OFFTRACK_BINARY);
+  std::string cmd;
+  if (!where.cwd.empty()) {
+    cmd += "cd ";
+    cmd += shell_quote(where.cwd);
+    cmd += " && ";
+  }
+  cmd += where.env;
+  cmd += shell_quote(OFFTRACK_BINARY);
   for (const auto& a : args) {
     cmd += ' ';
     cmd += shell_quote(a);

@@ -40,3 +40,13 @@ foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh $<TARGET_FILE:offtrack>
                    ${template} ${PROJECT_SOURCE_DIR}/gallery/${group}-${name}.png)
 endforeach()
+
+# The figures (`offtrack figure`): each committed gallery/figure-NAME.png must render again exactly.
+file(GLOB OFFTRACK_GALLERY_FIGURES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/gallery/figure-*.png)
+foreach(png ${OFFTRACK_GALLERY_FIGURES})
+  get_filename_component(file ${png} NAME_WE)
+  string(REGEX REPLACE "^figure-" "" name ${file})
+  add_test(NAME gallery.figure.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check_figure.sh $<TARGET_FILE:offtrack>
+                   ${name} ${png})
+endforeach()

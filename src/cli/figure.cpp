@@ -1,0 +1,112 @@
+// offtrack figure — the papers' figures (render/figures.hpp) as PDF, SVG or PNG:
+//   offtrack figure NAME [-o OUT.pdf|.svg|.png] [--param k=v ...] [--dpi N] [--style S]
+//   offtrack figure --list
+// Unknown names and bad parameters exit 2 (the known names / parameters are listed).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "io/error.hpp"
+#include "render/figures.hpp"
+#include "render/render.hpp"
+
+namespace offtrack::cli {
+
+namespace {
+
+struct FigureArgs {
+  std::string name, output, style = "report";
+  std::vector<std::string> params;
+  double dpi = 150;
+  bool list = false;
+};
+
+std::string known_names() {
+  std::string s;
+  for (const auto& f : render::figures()) s += (s.empty() ? "" : ", ") + f.name;
+  return s;
+}
+
+double parse_value(const std::string& key, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw io::InputError({}, "--param", fmt::format("{}: '{}' is not a finite number", key, text));
+  return v;
+}
+
+int run(const FigureArgs& a) {
+  if (a.list) {
+    for (const auto& f : render::figures()) {
+      std::string params;
+      for (const auto& p : f.params)
+        params += fmt::format("{}{}={}", params.empty() ? "" : " ", p.name, p.value);
+      fmt::print("{:<16} {}{}\n", f.name, f.description,
+                 params.empty() ? "" : "  [" + params + "]");
+    }
+    return exit_ok;
+  }
+  if (a.name.empty())
+    throw io::InputError({}, "NAME", "a figure name is required (or --list)",
+                         "known figures: " + known_names());
+  const render::FigureDef* def = render::find_figure(a.name);
+  if (!def)
+    throw io::InputError({}, "NAME", fmt::format("unknown figure '{}'", a.name),
+                         "known figures: " + known_names());
+  render::FigureParams overrides;
+  for (const auto& kv : a.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw io::InputError({}, "--param", fmt::format("expected k=v, got '{}'", kv));
+    overrides[kv.substr(0, eq)] = parse_value(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  render::Figure fig;
+  try {
+    fig = render::make_figure(*def, overrides, OFFTRACK_DATA_DIR);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError({}, "--param", e.what());
+  }
+  const std::string output = a.output.empty() ? a.name + ".pdf" : a.output;
+  const auto format = render::format_for_path(output, "-o");
+  if (format == render::Format::dxf)
+    throw io::InputError({}, "-o", "figures are PDF, SVG or PNG (not DXF)");
+  const std::string styles_dir = std::string(OFFTRACK_DATA_DIR) + "/styles";
+  const std::string style_path = render::find_style(a.style, styles_dir);
+  const render::Style style = render::read_style(style_path);
+  if (format == render::Format::png) render::validate_dpi(a.dpi, fig.page, "--dpi");
+  render::RenderOptions ro;
+  ro.dpi = a.dpi;
+  ro.title = fig.title;
+  ro.creator = fmt::format("offtrack {}", OFFTRACK_VERSION);
+  render::render(fig.scene, style, fig.page, fig.placement, format, output, ro, {style_path});
+  return exit_ok;
+}
+
+Command add_figure(CLI::App& parent) {
+  auto args = std::make_shared<FigureArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "figure", "Draw a figure of the papers (Figliolini 2023, Alexander-Maddocks 1988).");
+  app->add_option("name", args->name, "Figure name (see --list)");
+  app->add_flag("--list", args->list, "List the figures and their parameters");
+  app->add_option("-o,--output", args->output,
+                  "Output file (.pdf .svg .png); default NAME.pdf in the current directory");
+  app->add_option("--param", args->params, "Parameter override k=v (repeatable)");
+  app->add_option("--dpi", args->dpi, "PNG resolution, 30 to 1200 (default 150)");
+  app->add_option("--style", args->style, "Style name or file (default: report)");
+  return {app, [args] { return run(*args); }};
+}
+
+const Registration registration{75, add_figure};
+
+}  // namespace
+}  // namespace offtrack::cli

@@ -1,0 +1,110 @@
+// A paper-style plot on a Scene: a figure of a given size in mm (a report column: 85 mm, or a
+// page: 170 mm), a data box with axes, ticks at nice numbers (1, 2, 5 x 10^k) labelled in the
+// data's units, axis titles ("X [m]"), optionally equal aspect (geometry), a legend, labelled
+// points, circles and a caption below the box.
+//
+// Coordinates. Data are in the plot's own units (metres for geometry, anything for a graph); they
+// are mapped into PAPER millimetres by the plot (figures are not at an engineering scale), so the
+// whole figure is paper layers and Figure::placement is the identity (1:1000, 1 m world = 1 mm,
+// unused). Everything drawn inside the data box is clipped to it (polylines are cut, circles are
+// drawn as clipped polylines of 360 chords). Text sizes come from the style roles (pt).
+//
+// Roles (style.hpp): axes (box, ticks), tick_labels (tick numbers, axis titles), point_label
+// (point markers and their labels), caption, legend (legend text); curves take any role the
+// caller names (curve, curve_dashed, evolute, circle, ... — or a template role).
+//
+// Reproducible: the output depends only on the calls made (no clocks, no hashing).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/paper.hpp"
+#include "render/scale.hpp"
+#include "render/scene.hpp"
+#include "render/style.hpp"
+
+namespace offtrack::render {
+
+/// A finished figure: what render::render() needs besides the style and format.
+struct Figure {
+  Scene scene;
+  PageSetup page;
+  Placement placement;
+  std::string title;  ///< for the PDF /Title
+};
+
+/// Where the legend sits: inside the data box at a corner, or below the box (between the x-axis
+/// title and the caption, in PlotOptions::legend_columns columns of legend_rows rows).
+enum class Corner { top_left, top_right, bottom_left, bottom_right, below };
+
+/// Where a point label goes relative to its point (compass direction on paper).
+enum class LabelAt { n, ne, e, se, s, sw, w, nw };
+
+struct PlotOptions {
+  double width_mm = 85;   ///< whole figure, > 0
+  double height_mm = 70;  ///< whole figure including the caption, > 0
+  std::string x_label = "X [m]";
+  std::string y_label = "Y [m]";
+  bool equal_aspect = true;  ///< one data unit is the same length on both axes
+  std::string caption;       ///< below the data box; "\n" for more lines; "" for none
+  Corner legend_at = Corner::top_right;
+  int legend_rows = 0;     ///< rows reserved below the box when legend_at == below
+  int legend_columns = 2;  ///< columns of the legend below the box, >= 1
+  std::string title;       ///< PDF title
+};
+
+class Plot {
+ public:
+  explicit Plot(PlotOptions options);
+
+  /// The data window [x0, x1] x [y0, y1] (x1 > x0, y1 > y0). With equal aspect it is widened in
+  /// one direction (about its centre) to the box's shape. Required before finish().
+  void view(double x0, double x1, double y0, double y1);
+
+  /// An open (or closed) line through `points`, clipped to the box; NaN/inf points break it.
+  /// A non-empty `legend` adds a legend entry with this role.
+  void curve(const std::vector<Vec2>& points, const std::string& role,
+             const std::string& legend = {}, bool closed = false);
+  /// A straight segment (clipped).
+  void segment(const Vec2& a, const Vec2& b, const std::string& role);
+  /// A circle (clipped); radius > 0.
+  void circle(const Vec2& centre, double radius, const std::string& role,
+              const std::string& legend = {});
+  /// A point marker (a small circle, role point_label) and its label (UTF-8, e.g. "A₀", "Ω").
+  /// Points outside the box are skipped.
+  void point(const Vec2& p, const std::string& label, LabelAt at = LabelAt::ne);
+  /// A label without marker at data point p (skipped outside the box).
+  void label(const Vec2& p, const std::string& text, LabelAt at = LabelAt::ne);
+
+  /// The data box on paper (mm) and the data -> paper map (valid after view()).
+  PaperRect box() const { return box_; }
+  Vec2 to_paper(const Vec2& data) const;
+
+  /// Axes, ticks, labels, legend, caption; the Scene, page and identity placement.
+  Figure finish() const;
+
+ private:
+  PlotOptions o_;
+  PaperRect box_;
+  double x0_ = 0, x1_ = 1, y0_ = 0, y1_ = 1;
+  bool has_view_ = false;
+  Layer data_{"data", Space::paper, {}};
+  Layer labels_{"labels", Space::paper, {}};
+  struct Entry {
+    std::string role, text;
+    bool is_circle = false;
+  };
+  std::vector<Entry> legend_;
+};
+
+/// Nice tick positions (1, 2 or 5 times a power of ten) covering [lo, hi] with about `target`
+/// intervals; only the ticks inside [lo, hi] (with a 1e-9 relative slack). lo < hi, finite.
+std::vector<double> nice_ticks(double lo, double hi, int target = 5);
+
+/// A tick label: the shortest decimal of `v` at the tick step's precision, "−" (U+2212) for
+/// negatives, "0" for zero.
+std::string tick_label(double v, double step);
+
+}  // namespace offtrack::render

@@ -15,8 +15,10 @@
 // origin, the entry edge along +x (travelled towards the origin), the exit edge at DEG
 // counter-clockwise from it: a right turn.
 //
-// Output goes to standard output. `-o FIG` (a figure of the maneuver, issue 4) is not offered
-// yet: there is no plot layer to draw it with.
+// The table or JSON goes to standard output. `-o FIG.pdf|.svg|.png` also draws the maneuver (the
+// `am-optimal` figure of `offtrack figure` with this vehicle's body and angle): the distinguished
+// trajectory, its envelope and the narrowest lanes. The figure needs an interior angle of at least
+// 90 degrees, where the paper's prescription holds for vehicles with width.
 #include <fmt/format.h>
 
 #include <array>
@@ -33,16 +35,46 @@
 #include "io/json_writer.hpp"
 #include "io/number.hpp"
 #include "io/vehicle_file.hpp"
+#include "render/figures.hpp"
+#include "render/render.hpp"
+#include "render/style.hpp"
 
 namespace offtrack::cli {
 
 namespace {
 
 struct CornerOptions {
-  std::string vehicle, units;
+  std::string vehicle, units, figure;
   double angle = 0;
+  double dpi = 150;
   bool json = false;
 };
+
+/// Draws the am-optimal figure for this body and angle to `path` (report style).
+void draw_figure(const CornerOptions& o, const geom::CornerBody& body) {
+  if (o.angle < 90)
+    throw io::InputError({}, "-o",
+                         fmt::format("the corner figure needs an interior angle of at least 90 "
+                                     "degrees (got {})",
+                                     o.angle),
+                         "Alexander-Maddocks' prescription is proven for gamma >= 90 degrees");
+  const render::FigureDef* def = render::find_figure("am-optimal");
+  const render::Figure fig = render::make_figure(
+      *def, {{"gamma", o.angle}, {"rear", body.rear}, {"front", body.front}, {"width", body.width}},
+      OFFTRACK_DATA_DIR);
+  const auto format = render::format_for_path(o.figure, "-o");
+  if (format == render::Format::dxf)
+    throw io::InputError({}, "-o", "figures are PDF, SVG or PNG (not DXF)");
+  const std::string style_path =
+      render::find_style("report", std::string(OFFTRACK_DATA_DIR) + "/styles");
+  if (format == render::Format::png) render::validate_dpi(o.dpi, fig.page, "--dpi");
+  render::RenderOptions ro;
+  ro.dpi = o.dpi;
+  ro.title = fig.title;
+  ro.creator = fmt::format("offtrack {}", OFFTRACK_VERSION);
+  render::render(fig.scene, render::read_style(style_path), fig.page, fig.placement, format,
+                 o.figure, ro, {o.vehicle, style_path});
+}
 
 /// Entry lane widths of the trade-off table, as multiples of the narrowest equal width.
 constexpr double kEntryFactors[] = {1.0, 1.1, 1.25, 1.5, 2.0};
@@ -199,6 +231,7 @@ int run(const CornerOptions& o) {
           {w1, geom::min_exit_width(fw, w1), back_ok ? geom::min_exit_width(bk, w1) : NAN});
     }
   }
+  if (!o.figure.empty()) draw_figure(o, r.body);
   if (o.json)
     write_json(std::cout, o, v, r, units);
   else
@@ -218,6 +251,9 @@ Command add_corner(CLI::App& parent) {
   app->add_option("--units", o->units, "length unit, m or ft (default: the vehicle file's)")
       ->check(CLI::IsMember({"m", "ft"}));
   app->add_flag("--json", o->json, "print JSON instead of a table");
+  app->add_option("-o,--output", o->figure,
+                  "also draw the maneuver to this figure (.pdf .svg .png; angle >= 90 degrees)");
+  app->add_option("--dpi", o->dpi, "PNG resolution of the figure, 30 to 1200 (default 150)");
   return {app, [o] { return run(*o); }};
 }
 

@@ -1,6 +1,8 @@
 // cli.corner: `offtrack corner` output, oracles and exit codes.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include "geom/corner.hpp"
@@ -110,4 +112,22 @@ TEST_CASE("cli.corner.bad_input_exits_2") {
   const auto ahead = run(tmp, {"corner", "--vehicle", v, "--angle", "90"});
   CHECK(ahead.code == 2);
   CHECK_THAT(ahead.err, Catch::Contains("within the body"));
+}
+
+TEST_CASE("cli.corner.figure_of_the_maneuver") {
+  TempDir tmp;
+  const std::string png = (tmp.dir() / "corner.png").string();
+  const auto r = run(tmp, {"corner", "--vehicle", bus, "--angle", "90", "-o", png, "--dpi", "60"});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  std::ifstream in(png, std::ios::binary);
+  std::string head(8, '\0');
+  in.read(head.data(), 8);
+  CHECK(head == "\x89PNG\r\n\x1a\n");
+  // Below 90 degrees the paper's prescription is not proven for a vehicle with width: no figure.
+  const std::string png2 = (tmp.dir() / "sharp.png").string();
+  const auto r2 = run(tmp, {"corner", "--vehicle", bus, "--angle", "60", "-o", png2});
+  CHECK(r2.code == 2);
+  CHECK_THAT(r2.err, Catch::Contains("option '-o'") && Catch::Contains("at least 90"));
+  CHECK_FALSE(std::filesystem::exists(png2));
 }

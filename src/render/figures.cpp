@@ -14,6 +14,7 @@
 #include "geom/exact_tractrix.hpp"
 #include "geom/solve.hpp"
 #include "geom/tractrix_curves.hpp"
+#include "geom/unit_bresse.hpp"
 #include "geom/vec.hpp"
 #include "io/vehicle_file.hpp"
 
@@ -560,46 +561,8 @@ Figure am_optimal(const FigureParams& p) {
 
 // ---- A simulated WB-67 in a 90-degree turn ------------------------------------------------------
 //
-// Each unit's instant centre is geom::unit_instant's (A–M Prop. 1); its moving centrode is the
-// rear-axle line (the instant centre is always on it), so its fixed centrode's pole tangent is that
-// line and the return circle is the inflection circle mirrored in it (as for the drawbar,
-// bresse.hpp). The inflection circle is tangent to the axle line at I and passes through the
-// inflection point F' of the unit's front point F, from Euler–Savary (Figliolini (35)-(36)):
-// IF^2 = (Omega_F F)(F' F) along line IF, Omega_F = F + J v_hat / kappa_1 the centre of curvature
-// of F's path (kappa_1 from unit_instant, by forward-mode AD along the solved trajectory).
-struct UnitBresse {
-  Vec2 I, W, R, inflection_centre, return_centre;
-  double radius = 0;
-  bool ok = false;
-};
-
-UnitBresse unit_bresse(const geom::UnitInstant& k) {
-  UnitBresse b;
-  if (k.translating || !std::isfinite(k.centre.x()) || !std::isfinite(k.kappa1)) return b;
-  b.I = k.centre;
-  const Vec2 F = k.front;
-  const Vec2 fi = F - b.I;
-  const double fi2 = fi.squaredNorm();
-  Vec2 Fp = F;  // a front point moving straight lies on the inflection circle
-  if (std::abs(k.kappa1) > 1e-12) {
-    const Vec2 v = k.v_front.normalized();
-    const Vec2 omega_f = F + Vec2(-v.y(), v.x()) / k.kappa1;
-    const Vec2 d = fi / std::sqrt(fi2);
-    const double t_omega = (omega_f - F).dot(d);
-    Fp = F + d * (fi2 / t_omega);
-  }
-  const Vec2 e = (k.front - k.rear).normalized();  // normal to the pole tangent (the axle line)
-  const Vec2 q = Fp - b.I;
-  const double delta = q.squaredNorm() / (2 * q.dot(e));
-  if (!std::isfinite(delta)) return b;
-  b.inflection_centre = b.I + delta * e;
-  b.W = b.I + 2 * delta * e;
-  b.return_centre = b.I - delta * e;
-  b.R = b.I - 2 * delta * e;
-  b.radius = std::abs(delta);
-  b.ok = true;
-  return b;
-}
+// Each unit's circles come from geom::unit_bresse (unit_bresse.hpp): the general-motion
+// construction, tested against bresse.hpp's drawbar closed forms.
 
 Figure wb67(const FigureParams& p, const std::string& data_dir) {
   need_positive(p, "R");
@@ -650,13 +613,14 @@ Figure wb67(const FigureParams& p, const std::string& data_dir) {
     if (std::isfinite(axle.x()))
       plot.curve({k.rear - 2.0 * axle, k.rear + 2.0 * axle}, moving_role,
                  j == 0 ? "moving centrodes l" : "");
-    const UnitBresse b = unit_bresse(k);
+    const geom::UnitBresse b = geom::unit_bresse(k);
     if (!b.ok) continue;
-    plot.circle(b.inflection_centre, b.radius, circle_role, j == 0 ? "circles ℐ, ℛ" : "");
-    plot.circle(b.return_centre, b.radius, circle_role);
-    plot.point(b.I, fmt::format("I{}", sub[j % 4]), j == 0 ? LabelAt::ne : LabelAt::sw);
-    plot.point(b.W, fmt::format("W{}", sub[j % 4]), LabelAt::ne);
-    plot.point(b.R, fmt::format("R{}", sub[j % 4]), LabelAt::se);
+    plot.circle(b.inflection_center, 0.5 * b.diameter, circle_role, j == 0 ? "circles ℐ, ℛ" : "");
+    plot.circle(b.return_center, 0.5 * b.diameter, circle_role);
+    plot.point(b.instant_center, fmt::format("I{}", sub[j % 4]),
+               j == 0 ? LabelAt::ne : LabelAt::sw);
+    plot.point(b.inflection_pole, fmt::format("W{}", sub[j % 4]), LabelAt::ne);
+    plot.point(b.cuspidal_pole, fmt::format("R{}", sub[j % 4]), LabelAt::se);
   }
   plot.point(st.lead.position, "A", LabelAt::e);
   for (std::size_t j = 0; j < n; ++j)

@@ -35,9 +35,7 @@ namespace {
 /// Default metric sampling step, metres.
 constexpr double default_step_m = 0.05;
 
-struct AnalyzeOptions {
-  std::string vehicle, path, units, output = "-";
-  double tolerance = 0.005;
+struct AnalyzeOptions : SweptArgs {
   double step = 0;
   CLI::Option* step_option = nullptr;
   bool json = false;
@@ -196,16 +194,10 @@ Command add_analyze(CLI::App& parent) {
       "analyze",
       "Design metrics of a maneuver: swept area and width, offtracking, articulation, steering, "
       "turning radii.");
-  app->add_option("--vehicle", o->vehicle, "vehicle file (TOML)")->required();
-  app->add_option("--path", o->path, "path file of the lead point (TOML)")->required();
-  app->add_option("--units", o->units, "output length unit, m or ft (default: the path file's)")
-      ->check(CLI::IsMember({"m", "ft"}));
+  add_swept_options(app, *o, "output length unit, m or ft (default: the path file's)");
   app->add_flag("--json", o->json, "print JSON instead of a table");
-  app->add_option("--tolerance", o->tolerance,
-                  "envelope error bound, metres at full scale (default 0.005, at least 1e-5)");
   o->step_option = app->add_option("--step", o->step,
                                    "metric sampling step DS in output units (default 0.05 m)");
-  app->add_option("-o,--output", o->output, "output file ('-' or absent: standard output)");
   return {app, [o] { return run(*o); }};
 }
 

@@ -30,10 +30,7 @@ namespace offtrack::cli {
 
 namespace {
 
-struct EnvelopeOptions {
-  std::string vehicle, path, units, output = "-";
-  double tolerance = 0.005;
-};
+using EnvelopeOptions = SweptArgs;
 
 const char* kind_name(geom::TrackKind k) {
   switch (k) {
@@ -97,13 +94,7 @@ Command add_envelope(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "envelope",
       "The swept envelope and the wheel, corner, lead-point and hitch tracks as GeoJSON.");
-  app->add_option("--vehicle", o->vehicle, "vehicle file (TOML)")->required();
-  app->add_option("--path", o->path, "path file of the lead point (TOML)")->required();
-  app->add_option("--units", o->units, "coordinate length unit, m or ft (default: the path file's)")
-      ->check(CLI::IsMember({"m", "ft"}));
-  app->add_option("--tolerance", o->tolerance,
-                  "envelope error bound, metres at full scale (default 0.005, at least 1e-5)");
-  app->add_option("-o,--output", o->output, "output file ('-' or absent: standard output)");
+  add_swept_options(app, *o, "coordinate length unit, m or ft (default: the path file's)");
   return {app, [o] { return run(*o); }};
 }
 

@@ -43,6 +43,15 @@ double require_envelope_tolerance(double metres) {
   return metres;
 }
 
+void add_swept_options(CLI::App* app, SweptArgs& args, const std::string& units_help) {
+  app->add_option("--vehicle", args.vehicle, "vehicle file (TOML)")->required();
+  app->add_option("--path", args.path, "path file of the lead point (TOML)")->required();
+  app->add_option("--units", args.units, units_help)->check(CLI::IsMember({"m", "ft"}));
+  app->add_option("--tolerance", args.tolerance,
+                  "envelope error bound, metres at full scale (default 0.005, at least 1e-5)");
+  app->add_option("-o,--output", args.output, "output file ('-' or absent: standard output)");
+}
+
 void warn(std::string_view message) {
   fmt::print(stderr, "offtrack: warning: {}\n", message);
 }

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include <CLI/CLI.hpp>
+
 #include "io/units.hpp"
 
 namespace offtrack::cli {
@@ -15,6 +17,16 @@ double require_positive(double value, std::string_view option, std::string_view 
 
 /// The units named by `--units` (`text`, "m" or "ft"), or `fallback` when `text` is empty.
 io::Units choose_units(const std::string& text, io::Units fallback);
+
+/// What every swept-path command (analyze, envelope) reads: --vehicle, --path, --units,
+/// --tolerance (envelope error bound, metres) and -o.
+struct SweptArgs {
+  std::string vehicle, path, units, output = "-";
+  double tolerance = 0.005;
+};
+
+/// Declares the SweptArgs options on `app`; `units_help` says what --units applies to.
+void add_swept_options(CLI::App* app, SweptArgs& args, const std::string& units_help);
 
 /// Most samples one command may print (documented in templates/README.md).
 inline constexpr double max_samples = 10'000'000;

@@ -37,8 +37,9 @@ foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
   get_filename_component(group ${dir} NAME)
   get_filename_component(name ${template} NAME_WE)
   add_test(NAME gallery.${group}.${name}
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh $<TARGET_FILE:offtrack>
-                   ${template} ${PROJECT_SOURCE_DIR}/gallery/${group}-${name}.png)
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh
+                   ${PROJECT_SOURCE_DIR}/gallery/${group}-${name}.png $<TARGET_FILE:offtrack>
+                   render ${template} --dpi 100)
 endforeach()
 
 # The figures (`offtrack figure`): each committed gallery/figure-NAME.png must render again exactly.
@@ -47,6 +48,6 @@ foreach(png ${OFFTRACK_GALLERY_FIGURES})
   get_filename_component(file ${png} NAME_WE)
   string(REGEX REPLACE "^figure-" "" name ${file})
   add_test(NAME gallery.figure.${name}
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check_figure.sh $<TARGET_FILE:offtrack>
-                   ${name} ${png})
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh ${png} $<TARGET_FILE:offtrack>
+                   figure ${name} --dpi 150)
 endforeach()

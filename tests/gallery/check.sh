@@ -1,12 +1,15 @@
 #!/bin/sh
-# One gallery check: render TEMPLATE to a 100-dpi PNG and compare it byte for byte with EXPECTED.
-#   check.sh OFFTRACK TEMPLATE EXPECTED
+# One gallery check: run COMMAND... -o OUT.png and compare OUT.png byte for byte with EXPECTED.
+#   check.sh EXPECTED OFFTRACK render TEMPLATE --dpi 100
+#   check.sh EXPECTED OFFTRACK figure NAME --dpi 150
 set -eu
-exe=$1 template=$2 expected=$3
+expected=$1
+shift
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-"$exe" render "$template" -o "$dir/out.png" --dpi 100 2>/dev/null
+"$@" -o "$dir/out.png" 2>/dev/null
 if ! cmp -s "$dir/out.png" "$expected"; then
-  echo "gallery: $template no longer renders to $expected; run sh gallery/generate.sh and commit" >&2
+  echo "gallery: '$*' no longer renders to $expected;" \
+    "run sh gallery/generate.sh and sh gallery/generate_figures.sh, and commit" >&2
   exit 1
 fi

@@ -20,12 +20,6 @@ using offtrack::io::Units;
 
 namespace {
 
-const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
-
-Style style_named(const std::string& name) {
-  return read_style(find_style(name, styles_dir));
-}
-
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);

@@ -17,12 +17,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
-
-Style style_named(const std::string& name) {
-  return read_style(find_style(name, styles_dir));
-}
-
 PageSetup page_of(const std::string& paper, Orientation o) {
   return PageSetup{parse_paper(paper), o, {}};
 }

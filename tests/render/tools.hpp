@@ -11,7 +11,15 @@
 #include <sstream>
 #include <string>
 
+#include "render/style.hpp"
+
 namespace offtrack::render::test {
+
+/// The repository's styles/ folder, and a shipped style by name.
+inline const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
+inline Style style_named(const std::string& name) {
+  return read_style(find_style(name, styles_dir));
+}
 
 struct Run {
   int exit_code = -1;

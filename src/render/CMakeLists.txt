@@ -16,6 +16,7 @@ set(OFFTRACK_RENDER_SOURCES
     scale.cpp
     scene.cpp
     style.cpp
+    math_text.cpp
     text_metrics.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_RENDER_SOURCES})
 add_library(offtrack_render STATIC ${OFFTRACK_RENDER_SOURCES})

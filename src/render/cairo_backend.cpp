@@ -6,6 +6,9 @@
 // be given in mm and text sizes in mm (pt x 25.4/72).
 #include "render/cairo_backend.hpp"
 
+#include "render/math_text.hpp"
+#include "render/text_metrics.hpp"
+
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -77,18 +80,18 @@ void check(cairo_status_t status, const char* what) {
 
 const cairo_user_data_key_t ft_face_key{};
 
-/// The three DejaVu faces, loaded once per process from their files. The FT_Face of each is owned
-/// by its cairo font face (released with it, through user data), as cairo-ft requires; the
-/// FT_Library outlives both because it is declared first.
+/// The DejaVu faces (text_metrics.hpp font_file), loaded once per process from their files. The
+/// FT_Face of each is owned by its cairo font face (released with it, through user data), as
+/// cairo-ft requires; the FT_Library outlives both because it is declared first.
 class Fonts {
  public:
   Fonts() {
     FT_Library lib = nullptr;
     if (FT_Init_FreeType(&lib) != 0) throw std::runtime_error("FreeType: cannot initialise");
     library_.reset(lib);
-    const std::array<const char*, 3> files = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf",
-                                              "DejaVuSansMono.ttf"};
-    for (std::size_t i = 0; i < files.size(); ++i) faces_[i] = load(files[i]);
+    for (FontFace f : {FontFace::regular, FontFace::bold, FontFace::mono, FontFace::serif,
+                       FontFace::serif_italic})
+      faces_[static_cast<std::size_t>(f)] = load(font_file(f));
   }
 
   cairo_font_face_t* face(FontFace f) const { return faces_[static_cast<std::size_t>(f)].get(); }
@@ -98,8 +101,8 @@ class Fonts {
     const std::string path = std::string(OFFTRACK_FONT_DIR) + "/" + file;
     FT_Face ft = nullptr;
     if (FT_New_Face(library_.get(), path.c_str(), 0, &ft) != 0)
-      throw std::runtime_error(
-          fmt::format("cannot load font {} (install fonts-dejavu-core)", path));
+      throw std::runtime_error(fmt::format(
+          "cannot load font {} (install fonts-dejavu-core and fonts-dejavu-extra)", path));
     CairoFontFace face(cairo_ft_font_face_create_for_ft_face(ft, FT_LOAD_NO_HINTING));
     const cairo_status_t st = cairo_font_face_set_user_data(
         face.get(), &ft_face_key, ft, [](void* p) { FT_Done_Face(static_cast<FT_Face>(p)); });
@@ -112,7 +115,7 @@ class Fonts {
   }
 
   FtLibrary library_;
-  std::array<CairoFontFace, 3> faces_;
+  std::array<CairoFontFace, 5> faces_;
 };
 
 const Fonts& fonts() {
@@ -395,38 +398,37 @@ class Painter {
   void operator()(const GlyphRun& g) {
     if (g.glyphs.empty() || !s_->text_colour.visible()) return;
     Saved saved(cr_);
-    cairo_set_font_face(cr_, fonts().face(g.font));
-    cairo_set_font_size(cr_, g.size_mm);
     const Vec2 o = paper(g.origin);
     cairo_translate(cr_, o.x(), o.y());
     cairo_rotate(cr_, -g.rotation);
-    std::vector<cairo_glyph_t> glyphs;
-    glyphs.reserve(g.glyphs.size());
-    for (const auto& [index, x] : g.glyphs) glyphs.push_back(cairo_glyph_t{index, x, 0.0});
     set_colour(cr_, s_->text_colour);
-    // One cluster per character (the layout shapes one glyph per code point), so PDF and SVG
-    // keep the text searchable and copyable.
-    std::vector<cairo_text_cluster_t> clusters;
-    for (std::size_t i = 0; i < g.text.size();) {
-      const auto b = static_cast<unsigned char>(g.text[i]);
-      int len = b >= 0xF0 && b < 0xF8   ? 4
-                : b >= 0xE0 && b < 0xF0 ? 3
-                : b >= 0xC0 && b < 0xE0 ? 2
-                                        : 1;
-      for (int k = 1; k < len; ++k)
-        if (i + k >= g.text.size() || (static_cast<unsigned char>(g.text[i + k]) & 0xC0) != 0x80) {
-          len = 1;
-          break;
-        }
-      clusters.push_back(cairo_text_cluster_t{len, 1});
-      i += static_cast<std::size_t>(len);
-    }
-    if (clusters.size() == glyphs.size())
-      cairo_show_text_glyphs(cr_, g.text.data(), static_cast<int>(g.text.size()), glyphs.data(),
+    // One show per stretch of glyphs in the same face, size and baseline (marked-up text has
+    // several); one cluster per character (the layout shapes one glyph per code point), so PDF
+    // and SVG keep the text searchable and copyable.
+    for (std::size_t i = 0; i < g.glyphs.size();) {
+      const RunGlyph& first = g.glyphs[i];
+      std::size_t j = i + 1;
+      while (j < g.glyphs.size() && g.glyphs[j].font == first.font &&
+             g.glyphs[j].size_mm == first.size_mm && g.glyphs[j].dy == first.dy)
+        ++j;
+      cairo_set_font_face(cr_, fonts().face(first.font));
+      cairo_set_font_size(cr_, first.size_mm);
+      const double y = first.dy == 0 ? 0.0 : -first.dy;
+      std::vector<cairo_glyph_t> glyphs;
+      std::vector<cairo_text_cluster_t> clusters;
+      std::string text;
+      glyphs.reserve(j - i);
+      for (std::size_t k = i; k < j; ++k) {
+        glyphs.push_back(cairo_glyph_t{g.glyphs[k].index, g.glyphs[k].x, y});
+        const std::size_t before = text.size();
+        append_utf8(text, g.glyphs[k].cp);
+        clusters.push_back(cairo_text_cluster_t{static_cast<int>(text.size() - before), 1});
+      }
+      cairo_show_text_glyphs(cr_, text.data(), static_cast<int>(text.size()), glyphs.data(),
                              static_cast<int>(glyphs.size()), clusters.data(),
                              static_cast<int>(clusters.size()), cairo_text_cluster_flags_t{});
-    else
-      cairo_show_glyphs(cr_, glyphs.data(), static_cast<int>(glyphs.size()));
+      i = j;
+    }
     cairo_new_path(cr_);
   }
 

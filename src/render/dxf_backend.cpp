@@ -216,6 +216,8 @@ const char* style_name(FontFace f) {
     case FontFace::mono:
       return "OFFTRACK_MONO";
     case FontFace::regular:
+    case FontFace::serif:
+    case FontFace::serif_italic:
       break;
   }
   return "OFFTRACK";

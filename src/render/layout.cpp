@@ -12,6 +12,7 @@
 
 #include "io/error.hpp"
 #include "render/cairo_backend.hpp"
+#include "render/math_text.hpp"
 #include "render/text_metrics.hpp"
 
 namespace offtrack::render {
@@ -94,7 +95,7 @@ Block make_block(const std::string& text, HAlign h, VAlign v, double size_pt, Fo
   }
   bool first = true;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    Block::Line line{{0, 0}, shape_line(font, lines[i], b.size_mm), lines[i]};
+    Block::Line line{{0, 0}, shape_markup(font, lines[i], b.size_mm), lines[i]};
     const double w = line.shaped.advance;
     const double x = h == HAlign::left ? 0 : h == HAlign::centre ? -w / 2 : -w;
     line.origin = Vec2(x, b0 - static_cast<double>(i) * spacing);
@@ -137,8 +138,9 @@ void emit_block(LaidLayer& layer, const Block& b, const Pose& p, const std::stri
     run.size_mm = b.size_mm;
     run.cap_mm = b.cap_mm;
     run.font = b.font;
-    run.text = line.text;
-    for (const ShapedGlyph& g : line.shaped.glyphs) run.glyphs.emplace_back(g.index, g.x);
+    run.text = plain_text(line.text);
+    for (const ShapedGlyph& g : line.shaped.glyphs)
+      run.glyphs.push_back(RunGlyph{g.index, g.x, g.dy, g.font, g.size_mm, g.cp});
     layer.items.push_back(LaidItem{std::move(run), role, true});
   }
 }

@@ -59,16 +59,27 @@ struct PaperFill {
   bool halo = false;
 };
 
-/// One line of text, shaped: glyph indices with pen positions (mm along the baseline from
-/// `origin`), the baseline's start `origin` (paper mm) and its rotation (radians CCW).
+/// One glyph of a run: its index in `font`, pen position x (mm along the baseline from the run's
+/// origin), baseline shift dy (mm, + up: sub/superscripts), em and the character it sets.
+struct RunGlyph {
+  unsigned index = 0;
+  double x = 0, dy = 0;
+  FontFace font = FontFace::regular;
+  double size_mm = 0;
+  char32_t cp = 0;
+};
+
+/// One line of text, shaped: its glyphs, the baseline's start `origin` (paper mm) and its
+/// rotation (radians CCW). Marked-up text (math_text.hpp) is one run whose glyphs come from
+/// several faces and sizes; `text` is its plain form.
 struct GlyphRun {
   Vec2 origin;
   double rotation = 0;
-  double size_mm = 0;  ///< the em
-  double cap_mm = 0;   ///< cap height at this size (DXF text height)
-  FontFace font = FontFace::regular;
-  std::vector<std::pair<unsigned, double>> glyphs;  ///< (glyph index, x)
-  std::string text;                                 ///< the line's UTF-8 (DXF, SVG readers)
+  double size_mm = 0;                 ///< the em of the line
+  double cap_mm = 0;                  ///< cap height at this size (DXF text height)
+  FontFace font = FontFace::regular;  ///< the line's face (outside mathematics)
+  std::vector<RunGlyph> glyphs;
+  std::string text;  ///< the line's plain UTF-8 (math_text.hpp plain_text: DXF, SVG readers)
 };
 
 using LaidShape =

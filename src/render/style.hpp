@@ -16,7 +16,9 @@
 
 namespace offtrack::render {
 
-enum class FontFace { regular, bold, mono };
+/// The DejaVu faces. regular, bold and mono are a role's font; serif and serif_italic set the
+/// mathematics of marked-up text (math_text.hpp: upright signs, italic variables).
+enum class FontFace { regular, bold, mono, serif, serif_italic };
 
 /// Hatching applied to every Polygon and Circle of a role (in addition to the fill).
 struct HatchStyle {

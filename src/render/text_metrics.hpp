@@ -23,6 +23,10 @@ struct ShapedGlyph {
   unsigned index = 0;
   double x = 0;  ///< pen position of the glyph origin
   double ink_x0 = 0, ink_y0 = 0, ink_x1 = 0, ink_y1 = 0;
+  FontFace font = FontFace::regular;  ///< the face the glyph index belongs to
+  double size_mm = 0;                 ///< its em (smaller in sub/superscripts)
+  double dy = 0;                      ///< its baseline above the line's baseline, mm
+  char32_t cp = 0;                    ///< the character it sets
 };
 
 struct ShapedLine {
@@ -39,6 +43,15 @@ struct FaceMetrics {
 
 /// Lays out one line of UTF-8 text (no newlines) at `size_mm` (the em) in `face`.
 ShapedLine shape_line(FontFace face, const std::string& utf8, double size_mm);
+
+/// Lays out one line of marked-up text (math_text.hpp): the text outside `$` in `face`, the
+/// mathematics in DejaVu Serif (Italic for letters), scripts smaller and shifted; every glyph's
+/// advance and ink box is the face's own at its size and shift, so the ink boxes are exact. A
+/// character a math face lacks is set in DejaVu Sans (e.g. script capitals), one the text face
+/// lacks stays .notdef (as in shape_line). Italic correction: after an italic glyph whose ink
+/// overhangs its advance, an upright glyph or a superscript starts past the overhang (subscripts
+/// tuck in, as in print). Without markup the result equals shape_line(face, utf8, size_mm).
+ShapedLine shape_markup(FontFace face, const std::string& utf8, double size_mm);
 
 FaceMetrics face_metrics(FontFace face, double size_mm);
 

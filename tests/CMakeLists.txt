@@ -61,7 +61,7 @@ offtrack_add_test_suite(cli
   LIBS offtrack::io offtrack::geom fmt::fmt)
 offtrack_add_test_suite(render
   SOURCES dxf_test.cpp math_text_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp
-          scale_test.cpp
+          plot_test.cpp scale_test.cpp
   LIBS offtrack::render offtrack::compose fmt::fmt)
 offtrack_add_test_suite(compose
   SOURCES figures_test.cpp figures_wang_test.cpp style_file_test.cpp

@@ -16,6 +16,9 @@ constexpr double margin_left = 14.5, margin_right = 3.0, margin_top = 3.0, margi
 constexpr double caption_line = 9.0 * 1.25 * pt_mm;
 constexpr double legend_row = 3.3;
 constexpr double two_pi = 6.283185307179586;
+// A segment of a sampled curve longer than this (paper mm) with both ends outside the box is a
+// jump, not a piece of the curve (plot.hpp).
+constexpr double kLeaveMm = 2.0;
 
 std::size_t codepoints(const std::string& s) {
   std::size_t n = 0;
@@ -217,9 +220,30 @@ void Plot::curve(const std::vector<Vec2>& points, const std::string& role,
     if (run.size() >= 2) data_.add(Polyline{run, false}, role);
     run.clear();
   };
+  // Jumps (see plot.hpp): a sampled curve is broken where a segment is longer than the box's
+  // diagonal or leaves the box at both ends while longer than kLeaveMm.
+  const bool sampled = pts.size() > 2 && !closed;
+  const double diagonal = std::hypot(box_.width, box_.height);
+  const auto inside = [&](const Vec2& v) {
+    return v.x() >= box_.x && v.x() <= box_.x + box_.width && v.y() >= box_.y &&
+           v.y() <= box_.y + box_.height;
+  };
   for (std::size_t i = 1; i < pts.size(); ++i) {
     Vec2 p = pts[i - 1], q = pts[i];
     if (!finite(p) || !finite(q) || (p - q).norm() > 1e4) {
+      flush();
+      continue;
+    }
+    const double len = (p - q).norm();
+    // A chord across a pole whose nearest samples both lie in the view: it runs against both
+    // neighbouring segments and is longer than either (and 1 mm).
+    bool reversal = false;
+    if (sampled && i >= 2 && i + 1 < pts.size() && finite(pts[i - 2]) && finite(pts[i + 1])) {
+      const Vec2 d = q - p, before = p - pts[i - 2], after = pts[i + 1] - q;
+      reversal = d.dot(before) < 0 && d.dot(after) < 0 &&
+                 len > std::max({1.0, before.norm(), after.norm()});
+    }
+    if (sampled && (reversal || len > diagonal || (len > kLeaveMm && !inside(p) && !inside(q)))) {
       flush();
       continue;
     }
@@ -247,7 +271,9 @@ void Plot::circle(const Vec2& centre, double radius, const std::string& role,
                   const std::string& legend) {
   if (!(radius > 0) || !finite(centre)) return;
   std::vector<Vec2> pts;
-  constexpr int n = 360;
+  // Chords of at most about 0.5 mm on paper (sagitta below 0.001 mm for any radius drawn).
+  const double paper_r = radius * box_.width / (x1_ - x0_);
+  const int n = static_cast<int>(std::clamp(std::ceil(two_pi * paper_r / 0.5), 360.0, 20000.0));
   for (int i = 0; i < n; ++i) {
     const double t = two_pi * i / n;
     pts.push_back(centre + radius * Vec2(std::cos(t), std::sin(t)));

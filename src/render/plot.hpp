@@ -68,7 +68,12 @@ class Plot {
   void view(double x0, double x1, double y0, double y1);
 
   /// An open (or closed) line through `points`, clipped to the box; NaN/inf points break it.
-  /// A non-empty `legend` adds a legend entry with this role.
+  /// A sampled curve (open, more than two points) is also broken at jumps — poles, branch
+  /// changes — so no chord is drawn across them: where a segment is longer than the box's
+  /// diagonal on paper, leaves the box at both ends while longer than 2 mm, or runs against both
+  /// its neighbours while longer than either and 1 mm (a finely sampled curve does none
+  /// of these: sample at most ~1 mm apart on paper). Two points are a straight line,
+  /// always drawn. A non-empty `legend` adds a legend entry with this role.
   void curve(const std::vector<Vec2>& points, const std::string& role,
              const std::string& legend = {}, bool closed = false);
   /// A straight segment (clipped).

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "render/text_metrics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,40 +15,48 @@ namespace {
 
 constexpr double pt_mm = 25.4 / 72.0;
 constexpr double margin_left = 14.5, margin_right = 3.0, margin_top = 3.0, margin_axis = 10.0;
-constexpr double caption_line = 9.0 * 1.25 * pt_mm;
+constexpr double kCaptionPt = 9.0, kLegendPt = 7.0;  // the report style's caption and legend
+constexpr double caption_line = kCaptionPt * 1.25 * pt_mm;
+constexpr double kLegendSampleMm = 10.0;  // at least one dash period of every figure role
 constexpr double legend_row = 3.3;
 constexpr double two_pi = 6.283185307179586;
 // A segment of a sampled curve longer than this (paper mm) with both ends outside the box is a
 // jump, not a piece of the curve (plot.hpp).
 constexpr double kLeaveMm = 2.0;
 
-std::size_t codepoints(const std::string& s) {
-  std::size_t n = 0;
-  for (const char c : s)
-    if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++n;
-  return n;
+/// The printed width (mm) of one line of marked-up text at `size_pt` in DejaVu Sans.
+double text_width(const std::string& line, double size_pt) {
+  return shape_markup(FontFace::regular, line, size_pt * pt_mm).advance;
 }
 
-// Greedy word wrap of each paragraph of `text` to about `width` code points a line.
-std::string wrap(const std::string& text, std::size_t width) {
+// Greedy word wrap of each paragraph of `text` to `width` mm at `size_pt`, measured with the real
+// metrics; a space inside mathematics ($...$) is not a break.
+std::string wrap(const std::string& text, double width, double size_pt) {
   std::string out, line, word;
   auto put_word = [&] {
     if (word.empty()) return;
-    if (!line.empty() && codepoints(line) + 1 + codepoints(word) > width) {
+    if (!line.empty() && text_width(line + " " + word, size_pt) > width) {
       out += line + "\n";
       line.clear();
     }
     line += (line.empty() ? "" : " ") + word;
     word.clear();
   };
-  for (const char c : text) {
-    if (c == ' ') {
+  bool math = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\\' && i + 1 < text.size()) {
+      word += c;
+      word += text[++i];
+    } else if (c == ' ' && !math) {
       put_word();
     } else if (c == '\n') {
       put_word();
       out += line + "\n";
       line.clear();
+      math = false;
     } else {
+      if (c == '$') math = !math;
       word += c;
     }
   }
@@ -163,8 +173,8 @@ Plot::Plot(PlotOptions options) : o_(std::move(options)) {
   if (!(std::isfinite(o_.width_mm) && o_.width_mm > 40 && std::isfinite(o_.height_mm) &&
         o_.height_mm > 30))
     throw std::invalid_argument("plot: figure must be at least 40 x 30 mm");
-  // A caption at 9 pt: about 0.55 em a character in DejaVu Sans.
-  o_.caption = wrap(o_.caption, static_cast<std::size_t>((o_.width_mm - 4) / (0.5 * 9.0 * pt_mm)));
+  // The caption at kCaptionPt (the report style's caption role), wrapped to the figure's width.
+  o_.caption = wrap(o_.caption, o_.width_mm - 6, kCaptionPt);
   int lines = 0;
   if (!o_.caption.empty())
     lines = 1 + static_cast<int>(std::count(o_.caption.begin(), o_.caption.end(), '\n'));
@@ -289,7 +299,7 @@ void Plot::label(const Vec2& p, const std::string& text, LabelAt at) {
       q.y() > box_.y + box_.height)
     return;
   // Labels that would run off the figure's right edge go to the other side of their point.
-  const double room = 2.2 * static_cast<double>(codepoints(text)) + 2.0;
+  const double room = text_width(text, 8.0) + 2.0;  // the point_label role's 8 pt
   if (q.x() + room > o_.width_mm) {
     if (at == LabelAt::e) at = LabelAt::w;
     if (at == LabelAt::ne) at = LabelAt::nw;
@@ -368,7 +378,7 @@ Figure Plot::finish() const {
            "tick_labels");
 
   Layer legend{"legend", Space::paper, {}};
-  constexpr double sample = 6.0;
+  constexpr double sample = kLegendSampleMm;
   auto entry = [&](const Entry& e, double x, double y) {
     if (e.is_circle)
       legend.add(Circle{{x + 0.5 * sample, y}, 1.1}, e.role);
@@ -389,9 +399,8 @@ Figure Plot::finish() const {
     constexpr double row = legend_row, pad = 1.8;
     const bool top = o_.legend_at == Corner::top_left || o_.legend_at == Corner::top_right;
     const bool right = o_.legend_at == Corner::top_right || o_.legend_at == Corner::bottom_right;
-    std::size_t longest = 0;
-    for (const auto& e : legend_) longest = std::max(longest, codepoints(e.text));
-    const double text_w = 1.35 * static_cast<double>(longest);  // ~7 pt DejaVu Sans
+    double text_w = 0;
+    for (const auto& e : legend_) text_w = std::max(text_w, text_width(e.text, kLegendPt));
     const double x = right ? b.x + b.width - pad - sample - 1.0 - text_w : b.x + pad;
     for (std::size_t i = 0; i < legend_.size(); ++i) {
       const double k = static_cast<double>(i) + 0.5;

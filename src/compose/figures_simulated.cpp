@@ -38,13 +38,15 @@ Figure wb67(const FigureParams& p, const FigureInputs& in) {
                         {geom::make_straight(lead_in), geom::make_arc(R, pi / 2, true),
                          geom::make_straight(lead_out)});
   const geom::Trajectory traj = geom::solve(vehicle, path);
-  Plot plot(options(85, 118,
-                    fmt::format("Simulated WB-67 in a 90° left turn (steer axle on a {} m arc): "
-                                "fixed centrodes λ₁, λ₂ of tractor and semitrailer, moving "
-                                "centrodes l (axle lines), inflection ℐ and return ℛ circles "
-                                "at one instant",
-                                R),
-                    "WB-67 centrodes and Bresse circles", 3));
+  Plot plot(options(
+      85, 118,
+      fmt::format("Simulated WB-67 in a 90° left turn (steer axle on an arc of radius $R$): "
+                  "fixed centrodes $λ_1$, $λ_2$ of tractor and semitrailer, moving "
+                  "centrodes $l$ (axle lines), inflection ℐ and return ℛ circles "
+                  "at one instant ({:.0f} % along the arc). AASHTO WB-67, "
+                  "$R = {}$\u00a0m",
+                  100 * at, R),
+      "WB-67 centrodes and Bresse circles", 3));
   plot.view(-25, R + 14, -8, R + 30);
   const std::size_t n = vehicle.size();
   std::vector<Vec2> lead;
@@ -61,11 +63,11 @@ Figure wb67(const FigureParams& p, const FigureInputs& in) {
     }
   }
   plot.curve(lead, path_role, "steer axle (lead path)");
-  const char* sub[] = {"₁", "₂", "₃", "₄"};
+  const char* sub[] = {"1", "2", "3", "4"};
   for (std::size_t j = 0; j < n; ++j) {
     plot.curve(rear[j], tractrix_role, j == 0 ? "rear axles (tractrices)" : "");
     plot.curve(centrode[j], j == 0 ? centrode_role : "plot_curve_4",
-               fmt::format("fixed centrode λ{}", sub[j % 4]));
+               fmt::format("fixed centrode $λ_{}$", sub[j % 4]));
   }
   const double s_star = lead_in + at * arc;
   const auto st = traj.at(s_star);
@@ -75,20 +77,20 @@ Figure wb67(const FigureParams& p, const FigureInputs& in) {
     const Vec2 axle = (k.centre - k.rear);
     if (std::isfinite(axle.x()))
       plot.curve({k.rear - 2.0 * axle, k.rear + 2.0 * axle}, moving_role,
-                 j == 0 ? "moving centrodes l" : "");
+                 j == 0 ? "moving centrodes $l$" : "");
     const geom::UnitBresse b = geom::unit_bresse(k);
     if (!b.ok) continue;
     plot.circle(b.inflection_center, 0.5 * b.diameter, circle_role, j == 0 ? "circles ℐ, ℛ" : "");
     plot.circle(b.return_center, 0.5 * b.diameter, circle_role);
-    plot.point(b.instant_center, fmt::format("I{}", sub[j % 4]),
+    plot.point(b.instant_center, fmt::format("$I_{}$", sub[j % 4]),
                j == 0 ? LabelAt::ne : LabelAt::sw);
-    plot.point(b.inflection_pole, fmt::format("W{}", sub[j % 4]), LabelAt::ne);
-    plot.point(b.cuspidal_pole, fmt::format("R{}", sub[j % 4]), LabelAt::se);
+    plot.point(b.inflection_pole, fmt::format("$W_{}$", sub[j % 4]), LabelAt::ne);
+    plot.point(b.cuspidal_pole, fmt::format("$R_{}$", sub[j % 4]), LabelAt::se);
   }
-  plot.point(st.lead.position, "A", LabelAt::e);
+  plot.point(st.lead.position, "$A$", LabelAt::e);
   for (std::size_t j = 0; j < n; ++j)
-    plot.point(st.rear[j], fmt::format("B{}", sub[j % 4]), LabelAt::se);
-  plot.point({0, R}, "O", LabelAt::sw);
+    plot.point(st.rear[j], fmt::format("$B_{}$", sub[j % 4]), LabelAt::se);
+  plot.point({0, R}, "$O$", LabelAt::sw);
   return plot.finish();
 }
 

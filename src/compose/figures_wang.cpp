@@ -38,8 +38,8 @@ Figure contour_figure(const ScalarGrid& s, const std::string& bar_label, const s
   o.width_mm = 120;
   o.height_mm = 100;
   o.equal_aspect = false;
-  o.x_label = "steer angle x\u2088 [\u00b0]";
-  o.y_label = "roll angle x\u2087 [\u00b0]";
+  o.x_label = "steer angle $x_8$ [\u00b0]";
+  o.y_label = "roll angle $x_7$ [\u00b0]";
   o.colour_bar_mm = 17;
   o.colour_bar_label = bar_label;
   o.caption = caption;
@@ -58,7 +58,7 @@ Figure contour_figure(const ScalarGrid& s, const std::string& bar_label, const s
 }  // namespace
 
 Figure bicycle_pitch_map(const bike::PitchGrid& grid, const std::string& caption) {
-  return contour_figure(degrees_grid(grid, grid.pitch), "pitch angle x\u2081 [\u00b0]",
+  return contour_figure(degrees_grid(grid, grid.pitch), "pitch angle $x_1$ [\u00b0]",
                         "Wang 2016 Fig. 2: rear-body pitch vs steer and roll", caption);
 }
 
@@ -84,8 +84,8 @@ Figure bicycle_pitch_curves(const geom::BicycleParams& p, const std::vector<doub
   o.width_mm = 120;
   o.height_mm = 95;
   o.equal_aspect = false;
-  o.x_label = "steer angle x\u2088 [\u00b0]";
-  o.y_label = "pitch angle x\u2081 [\u00b0]";
+  o.x_label = "steer angle $x_8$ [\u00b0]";
+  o.y_label = "pitch angle $x_1$ [\u00b0]";
   o.caption = caption;
   o.title = "Wang 2016: rear-body pitch vs steer for several roll angles";
   o.legend_at = Corner::below;
@@ -111,7 +111,7 @@ Figure bicycle_pitch_curves(const geom::BicycleParams& p, const std::vector<doub
   plot.view(-steer_max_deg, steer_max_deg, lo - pad, hi + pad);
   for (std::size_t k = 0; k < curves.size(); ++k)
     plot.curve(curves[k], roles[k],
-               fmt::format("roll x\u2087 = {}\u00b0", tick_label(rolls_deg[k], 1)));
+               fmt::format("roll $x_7 = {}\u00b0$", tick_label(rolls_deg[k], 1)));
   return plot.finish();
 }
 
@@ -179,7 +179,7 @@ void draw_frame(Sketch& s, const bike::Pose<double>& f, double len, const std::s
     const Vec3<double> tip{f.p[0] + len * f.R[0][k], f.p[1] + len * f.R[1][k],
                            f.p[2] + len * f.R[2][k]};
     s.segment(f.p, tip, "axes");
-    s.marks.push_back({tip, fmt::format("{}{}", axis[k], name), false, where});
+    s.marks.push_back({tip, fmt::format("${}{}$", axis[k], name), false, where});
   }
 }
 
@@ -194,8 +194,8 @@ void draw_radii(Sketch& s, const bike::Pose<double>& base, const bike::Contact<d
   for (int k = 0; k <= 72; ++k)
     circle.push_back(bike::transform_point(meridian, bike::torus_point(R, r, 2 * pi * k / 72)));
   s.line(std::move(circle), "curve_dashed");
-  s.marks.push_back({lerp(base.p, crown, 0.55), "R" + suffix, false, LabelAt::w});
-  s.marks.push_back({crown, "r" + suffix, false, LabelAt::e});
+  s.marks.push_back({lerp(base.p, crown, 0.55), "$R" + suffix + "$", false, LabelAt::w});
+  s.marks.push_back({crown, "$r" + suffix + "$", false, LabelAt::e});
   s.marks.push_back({c.point, point, true, LabelAt::s});
 }
 
@@ -229,10 +229,10 @@ Figure bicycle_sketch(const geom::BicycleParams& p, double roll, double steer,
   draw_frame(s, body, 0.22, "_b");
   draw_frame(s, rear, 0.18, "_r");
   draw_frame(s, front, 0.14, "_f", LabelAt::s);
-  s.marks.push_back({body.p, "O_b", true, LabelAt::nw});
-  s.marks.push_back({lerp(body.p, front.p, 0.5), "d", false, LabelAt::s});
-  draw_radii(s, rear0, rc, p.R_r, p.r_r, "_r", "P_r");
-  draw_radii(s, front0, fc, p.R_f, p.r_f, "_f", "P_f");
+  s.marks.push_back({body.p, "$O_b$", true, LabelAt::nw});
+  s.marks.push_back({lerp(body.p, front.p, 0.5), "$d$", false, LabelAt::s});
+  draw_radii(s, rear0, rc, p.R_r, p.r_r, "_r", "$P_r$");
+  draw_radii(s, front0, fc, p.R_f, p.r_f, "_f", "$P_f$");
 
   // Fit the projection into the figure: 1 m = k mm.
   constexpr double width = 130, height = 100, margin = 4, caption_h = 15;
@@ -264,7 +264,7 @@ Figure bicycle_sketch(const geom::BicycleParams& p, double roll, double steer,
   }
   for (const auto& m : s.marks) {
     const geom::Vec2 q = paper(m.at);
-    if (m.dot) labels.add(Circle{q, 0.45}, "point_label");
+    if (m.dot) drawing.add(Circle{q, 0.45}, "point_label");  // the point's ink, not its label
     HAlign h = HAlign::left;
     VAlign v = VAlign::bottom;
     geom::Vec2 off{1.0, 0.7};
@@ -272,7 +272,8 @@ Figure bicycle_sketch(const geom::BicycleParams& p, double roll, double steer,
     if (m.where == LabelAt::e) v = VAlign::middle, off = {1.2, 0};
     if (m.where == LabelAt::s) h = HAlign::centre, v = VAlign::top, off = {0, -1.2};
     if (m.where == LabelAt::nw) h = HAlign::right, off = {-1.0, 0.7};
-    labels.add(Text{q + off, m.text, h, v, 0, std::nullopt}, "point_label");
+    // Movable: the layout stage's placer keeps it clear of the lines (layout.hpp).
+    labels.add(Text{q + off, m.text, h, v, 0, std::nullopt, true, q}, "point_label");
   }
   Layer cap{"caption", Space::paper, {}};
   if (!caption.empty())
@@ -294,8 +295,8 @@ using namespace render;  // the plot vocabulary: Plot, Figure, LabelAt, ...
 namespace {
 
 constexpr const char* table1 =
-    "Table 1: w = 1.02 m, c = 0.08 m, \u03bb = 0.1\u03c0, R_r = 0.3 m,\n"
-    "r_r = 0.02 m, R_f = 0.35 m, r_f = 0.015 m.";
+    "Table 1: $w = 1.02$\u00a0m, $c = 0.08$\u00a0m, $\u03bb = 0.1\u03c0$, $R_r = 0.3$\u00a0m,\n"
+    "$r_r = 0.02$\u00a0m, $R_f = 0.35$\u00a0m, $r_f = 0.015$\u00a0m.";
 
 double check(const FigureParams& p, const char* key, double lo, double hi) {
   const double v = p.at(key);
@@ -334,7 +335,7 @@ std::vector<FigureDef> wang_figures() {
          const int n = nodes(p);
          return bicycle_pitch_map(
              grid_of(b, p),
-             fmt::format("Pitch angle x\u2081 of the rear body vs. steer x\u2088 and roll x\u2087\n"
+             fmt::format("Pitch angle $x_1$ of the rear body vs. steer $x_8$ and roll $x_7$\n"
                          "(Wang et al. 2016, Fig. 2), toroidal tyres: eqs. (2)\u2013(3) by\n"
                          "Newton's method to 1e-14 rad on {} \u00d7 {} nodes.\n{}",
                          n, n, table1));
@@ -378,8 +379,9 @@ std::vector<FigureDef> wang_figures() {
              torus, quartic,
              fmt::format(
                  "Pitch with toroidal tyres minus pitch with knife-edge wheels\n"
-                 "(r_r = r_f = 0, same w, c, \u03bb, R_r, R_f: d = R_f sin \u03bb \u2212 c cos "
-                 "\u03bb),\nWang et al. 2016 eqs. (2)\u2013(3); knife edge by the quartic.\n{}",
+                 "($r_r = r_f = 0$, same $w$, $c$, $\u03bb$, $R_r$, $R_f$: $d = R_f \\mathrm{sin} "
+                 "\u03bb \u2212 c \\mathrm{cos} "
+                 "\u03bb$),\nWang et al. 2016 eqs. (2)\u2013(3); knife edge by the quartic.\n{}",
                  table1));
        }});
   v.push_back(
@@ -394,11 +396,12 @@ std::vector<FigureDef> wang_figures() {
            throw std::invalid_argument("roll must lie in (-90, 90), steer in [-180, 180]");
          return bicycle_sketch(
              geom::BicycleParams{}, geom::rad(roll), geom::rad(steer),
-             fmt::format("Body frames b, r, f, steering axis (dashed), tori (R, r), contact\n"
-                         "points P_r, P_f at roll {}\u00b0, steer {}\u00b0 (Wang et al. "
-                         "2016, Fig. 1),\ncomputed from eqs. (1)\u2013(3); Table 1 "
-                         "parameters.",
-                         tick_label(roll, 1), tick_label(steer, 1)));
+             fmt::format(
+                 "Body frames $b$, $r$, $f$, steering axis (dashed), tori ($R$, $r$), contact\n"
+                 "points $P_r$, $P_f$ at roll {}\u00b0, steer {}\u00b0 (Wang et al. "
+                 "2016, Fig. 1),\ncomputed from eqs. (1)\u2013(3); Table 1 "
+                 "parameters.",
+                 tick_label(roll, 1), tick_label(steer, 1)));
        }});
   return v;
 }

@@ -312,6 +312,21 @@ void Plot::label(const Vec2& p, const std::string& text, LabelAt at) {
   labels_.add(Text{q + off, text, h, v, 0, std::nullopt, true, q}, "point_label");
 }
 
+void Plot::letter(const std::vector<Vec2>& points, const std::string& text, double at,
+                  LabelAt side) {
+  std::vector<Vec2> in;
+  for (const Vec2& p : points) {
+    if (!finite(p)) continue;
+    const Vec2 q = to_paper(p);
+    if (q.x() > box_.x + 1 && q.x() < box_.x + box_.width - 1 && q.y() > box_.y + 1 &&
+        q.y() < box_.y + box_.height - 1)
+      in.push_back(p);
+  }
+  if (in.empty()) return;
+  const double k = std::clamp(at, 0.0, 1.0) * static_cast<double>(in.size() - 1);
+  label(in[static_cast<std::size_t>(std::lround(k))], text, side);
+}
+
 void Plot::point(const Vec2& p, const std::string& text, LabelAt at) {
   if (!finite(p)) return;
   const Vec2 q = to_paper(p);

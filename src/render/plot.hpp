@@ -44,10 +44,10 @@ enum class Corner { top_left, top_right, bottom_left, bottom_right, below };
 enum class LabelAt { n, ne, e, se, s, sw, w, nw };
 
 struct PlotOptions {
-  double width_mm = 85;   ///< whole figure, > 0
-  double height_mm = 70;  ///< whole figure including the caption, > 0
-  std::string x_label = "X [m]";
-  std::string y_label = "Y [m]";
+  double width_mm = 85;             ///< whole figure, > 0
+  double height_mm = 70;            ///< whole figure including the caption, > 0
+  std::string x_label = "$X$ [m]";  ///< marked-up text (math_text.hpp)
+  std::string y_label = "$Y$ [m]";
   bool equal_aspect = true;  ///< one data unit is the same length on both axes
   std::string caption;       ///< below the data box; "\n" for more lines; "" for none
   Corner legend_at = Corner::top_right;
@@ -86,6 +86,11 @@ class Plot {
   void point(const Vec2& p, const std::string& label, LabelAt at = LabelAt::ne);
   /// A label without marker at data point p (skipped outside the box).
   void label(const Vec2& p, const std::string& text, LabelAt at = LabelAt::ne);
+  /// A curve's letter on the curve, as the papers letter them: at the sample of `points` that
+  /// lies `at` (0..1) of the way through the samples inside the box (nothing if none is), placed
+  /// beside it by the layout stage's placer (movable, targeting that point).
+  void letter(const std::vector<Vec2>& points, const std::string& text, double at = 0.5,
+              LabelAt side = LabelAt::ne);
 
   /// A filled contour map (plot_contour.cpp): band k = [levels[k], levels[k+1]) filled with
   /// colour_map_band_role(k, n - 1) (dark = low), values above the top level with the top band;

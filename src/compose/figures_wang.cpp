@@ -379,8 +379,8 @@ std::vector<FigureDef> wang_figures() {
              torus, quartic,
              fmt::format(
                  "Pitch with toroidal tyres minus pitch with knife-edge wheels\n"
-                 "($r_r = r_f = 0$, same $w$, $c$, $\u03bb$, $R_r$, $R_f$: $d = R_f \\mathrm{sin} "
-                 "\u03bb \u2212 c \\mathrm{cos} "
+                 "($r_r = r_f = 0$, same $w$, $c$, $\u03bb$, $R_r$, $R_f$: $d = R_f \\mathrm{{sin}} "
+                 "\u03bb \u2212 c \\mathrm{{cos}} "
                  "\u03bb$),\nWang et al. 2016 eqs. (2)\u2013(3); knife edge by the quartic.\n{}",
                  table1));
        }});

@@ -64,7 +64,7 @@ offtrack_add_test_suite(render
           plot_test.cpp scale_test.cpp
   LIBS offtrack::render offtrack::compose fmt::fmt)
 offtrack_add_test_suite(compose
-  SOURCES figures_test.cpp figures_wang_test.cpp style_file_test.cpp
+  SOURCES figure_print_test.cpp figures_test.cpp figures_wang_test.cpp style_file_test.cpp
   LIBS offtrack::compose fmt::fmt)
 
 # The bad-input table (tests/bad/cases.txt): one test bad.NAME per line.
@@ -92,7 +92,7 @@ foreach(png ${OFFTRACK_GALLERY_FIGURES})
   string(REGEX REPLACE "^figure-" "" name ${file})
   add_test(NAME gallery.figure.${name}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh ${png} $<TARGET_FILE:offtrack>
-                   figure ${name} --dpi 150)
+                   figure ${name} --dpi 300 --caption below)
 endforeach()
 
 # The install tree: a consumer project builds against find_package(offtrack), and the installed
@@ -130,4 +130,9 @@ if(TARGET offtrack)
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/collision/check.sh
                      $<TARGET_FILE:collision_measure> $<TARGET_FILE:offtrack> render ${template})
   endforeach()
+  # Every figure of `offtrack figure --list` (issue 10), iterated by the script so that figures
+  # added later are measured without a new test.
+  add_test(NAME collision.figures.every_listed_figure
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/collision/figures.sh
+                   $<TARGET_FILE:collision_measure> $<TARGET_FILE:offtrack>)
 endif()

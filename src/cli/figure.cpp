@@ -1,6 +1,9 @@
 // offtrack figure — the papers' figures (render/figures.hpp) as PDF, SVG or PNG:
 //   offtrack figure NAME [-o OUT.pdf|.svg|.png] [--param k=v ...] [--dpi N] [--style S]
+//                        [--caption none|below] [--width 85|170] [--list-layers|--layers|--hide]
 //   offtrack figure --list
+// --caption none (the default: a report or journal sets the caption itself) or below (the
+// gallery); --width sets the figure for an 85 mm column or a 170 mm page (default: its own).
 // Unknown names and bad parameters exit 2 (the known names / parameters are listed).
 #include <fmt/format.h>
 
@@ -32,6 +35,8 @@ struct FigureArgs {
   std::string name, output, style = "report";
   std::vector<std::string> params;
   double dpi = 150;
+  std::string caption = "none";
+  double width = 0;
   bool list = false;
   LayerArgs layers;
 };
@@ -91,6 +96,14 @@ int run(const FigureArgs& a) {
   std::optional<io::VehicleFile> vehicle;
   std::vector<std::string> inputs;
   compose::FigureInputs fin;
+  if (a.caption != "none" && a.caption != "below")
+    throw io::InputError({}, "--caption", fmt::format("'{}' is not none or below", a.caption),
+                         "--caption none (default) or --caption below");
+  fin.format.caption = a.caption == "below";
+  if (a.width != 0 && a.width != 85 && a.width != 170)
+    throw io::InputError({}, "--width", fmt::format("{} mm is not a column width", a.width),
+                         "--width 85 (a column) or --width 170 (a page)");
+  fin.format.width_mm = a.width;
   if (!def->vehicle.empty()) {
     inputs.push_back(data_path("templates/vehicles/" + def->vehicle + ".toml"));
     vehicle = io::read_vehicle(inputs.back());
@@ -133,6 +146,10 @@ Command add_figure(CLI::App& parent) {
   app->add_option("--param", args->params, "Parameter override k=v (repeatable)");
   app->add_option("--dpi", args->dpi, "PNG resolution, 30 to 1200 (default 150)");
   app->add_option("--style", args->style, "Style name or file (default: report)");
+  app->add_option("--caption", args->caption,
+                  "none (default: the report sets the caption) or below (drawn under the figure)");
+  app->add_option("--width", args->width,
+                  "Figure width: 85 (a column) or 170 (a page) mm; default: the figure's own");
   add_layer_options(app, args->layers);
   return {app, [args] { return run(*args); }};
 }

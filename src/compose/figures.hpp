@@ -32,6 +32,8 @@ using FigureParams = std::map<std::string, double, std::less<>>;
 /// What a figure may need besides its parameters.
 struct FigureInputs {
   const geom::Vehicle* vehicle = nullptr;  ///< the vehicle named by FigureDef::vehicle
+  /// The print format (render/plot.hpp): column width (0: the figure's own) and caption or not.
+  render::FigureFormat format;
 };
 
 struct FigureDef {
@@ -52,7 +54,8 @@ const std::vector<FigureDef>& figures();
 /// The figure called `name`, or nullptr.
 const FigureDef* find_figure(const std::string& name);
 
-/// The figure with `overrides` (name -> value) applied over the defaults. Throws
+/// The figure with `overrides` (name -> value) applied over the defaults, in `inputs.format`
+/// (a figure that draws no Plot loses its `caption` layer when the format has no caption). Throws
 /// std::invalid_argument for an unknown parameter (naming the known ones), a non-finite value, a
 /// value outside the figure's domain (e.g. a <= 0, r_A <= a) or a missing input.
 render::Figure make_figure(const FigureDef& def, const FigureParams& overrides,

@@ -353,7 +353,7 @@ Figure fig9b(const FigureParams& p) {
   return circular_figure(p, {tx::Branch::inner,
                              "Fig. 9b  Inner circular tractrix: a family of inflection and return "
                              "circles for configurations from $A_0B_0$",
-                             "Figliolini 2023 Fig. 9b", 85, 118, true, false, 4, true});
+                             "Figliolini 2023 Fig. 9b", 85, 118, true, false, 3, true});
 }
 Figure fig10a(const FigureParams& p) {
   return circular_figure(p, {tx::Branch::outer,
@@ -366,7 +366,7 @@ Figure fig10b(const FigureParams& p) {
   return circular_figure(p, {tx::Branch::outer,
                              "Fig. 10b  Outer circular tractrix: a family of inflection and return "
                              "circles for configurations from $A_0B_0$",
-                             "Figliolini 2023 Fig. 10b", 85, 118, true, false, 4, true});
+                             "Figliolini 2023 Fig. 10b", 85, 118, true, false, 3, true});
 }
 Figure fig11a(const FigureParams& p) {
   return circular_figure(p, {tx::Branch::inner,

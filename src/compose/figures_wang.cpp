@@ -235,7 +235,17 @@ Figure bicycle_sketch(const geom::BicycleParams& p, double roll, double steer,
   draw_radii(s, front0, fc, p.R_f, p.r_f, "_f", "$P_f$");
 
   // Fit the projection into the figure: 1 m = k mm.
-  constexpr double width = 130, height = 100, margin = 4, caption_h = 15;
+  // 130 x 100 mm, or the print format's column width at the same aspect; without a caption the
+  // page loses the caption's strip.
+  const FigureFormat& format = current_figure_format();
+  const double width = format.width_mm > 0 ? format.width_mm : 130.0;
+  // The caption's paragraphs joined and wrapped to the width (9 pt, the caption role).
+  std::string text = caption;
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  text = wrap_text(text, width - 6, 9.0);
+  const double lines = 1.0 + static_cast<double>(std::count(text.begin(), text.end(), '\n'));
+  const double margin = 4, caption_h = format.caption ? 2.5 + lines * 9.0 * 1.2 * 25.4 / 72 : 0.0;
+  const double height = caption_h + (100.0 - 15.0) * width / 130.0;
   geom::Vec2 mn{INFINITY, INFINITY}, mx{-INFINITY, -INFINITY};
   for (const auto& [pts, role] : s.lines)
     for (const auto& q : pts) {
@@ -278,7 +288,7 @@ Figure bicycle_sketch(const geom::BicycleParams& p, double roll, double steer,
   Layer cap{"caption", Space::paper, {}};
   if (!caption.empty())
     cap.add(
-        Text{{0.5 * width, caption_h - 1.5}, caption, HAlign::centre, VAlign::top, 0, std::nullopt},
+        Text{{0.5 * width, caption_h - 1.5}, text, HAlign::centre, VAlign::top, 0, std::nullopt},
         "caption");
   f.scene.layers = {drawing, labels, cap};
   return f;
@@ -379,7 +389,8 @@ std::vector<FigureDef> wang_figures() {
              torus, quartic,
              fmt::format(
                  "Pitch with toroidal tyres minus pitch with knife-edge wheels\n"
-                 "($r_r = r_f = 0$, same $w$, $c$, $\u03bb$, $R_r$, $R_f$: $d = R_f \\mathrm{{sin}} "
+                 "($r_r = r_f = 0$, same $w$, $c$, $\u03bb$, $R_r$, $R_f$: $d = R_f "
+                 "\\mathrm{{sin}} "
                  "\u03bb \u2212 c \\mathrm{{cos}} "
                  "\u03bb$),\nWang et al. 2016 eqs. (2)\u2013(3); knife edge by the quartic.\n{}",
                  table1));

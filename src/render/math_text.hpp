@@ -6,9 +6,10 @@
 // Serif Italic (variables), digits, operators, parentheses and other signs upright in DejaVu
 // Serif; `-` becomes the minus sign U+2212 and `'` the prime U+2032. `_x` is a subscript of one
 // character, `_{...}` a subscript group, `^x` / `^{...}` superscripts: set at kScriptScale of the
-// size, lowered by kSubShiftEm / raised by kSupShiftEm of the em (scripts nest). `\mathrm{...}`
-// sets its letters upright (a name inside mathematics, e.g. `$s_{\mathrm{max}}$`). `\$` is a
-// literal dollar anywhere, `\\` a backslash; a `$` without a closing partner is literal. Outside
+// size (at least kMinScriptPt), lowered by kSubShiftEm / raised by kSupShiftEm of the em (scripts
+// nest). `\mathrm{...}` sets its letters upright (a name inside mathematics, e.g.
+// `$s_{\mathrm{max}}$`). `\$` is a literal dollar anywhere, `\\` a backslash; a `$` without a
+// closing partner is literal. Outside
 // `$` text keeps the caller's face (names and units: upright sans).
 //
 // plain_text() is the readable one-line form for outputs without rich text (DXF TEXT entities,
@@ -26,6 +27,9 @@ namespace offtrack::render {
 inline constexpr double kScriptScale = 0.7;  ///< size of a sub/superscript, x its base size
 inline constexpr double kSubShiftEm = 0.2;   ///< a subscript's baseline drop, x the base em
 inline constexpr double kSupShiftEm = 0.38;  ///< a superscript's baseline rise, x the base em
+/// Scripts are set at kScriptScale of their base but never below this size (pt), the smallest text
+/// a printed figure may carry, nor above the base size.
+inline constexpr double kMinScriptPt = 6.0;
 
 /// How a character of marked-up text is set.
 enum class MathClass {

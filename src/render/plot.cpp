@@ -138,6 +138,10 @@ Vec2 offset_for(LabelAt at, HAlign& h, VAlign& v) {
 
 }  // namespace
 
+std::string wrap_text(const std::string& text, double width_mm, double size_pt) {
+  return wrap(text, width_mm, size_pt);
+}
+
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   if (!(std::isfinite(lo) && std::isfinite(hi) && hi > lo) || target < 1)
     throw std::invalid_argument("nice_ticks: need finite lo < hi and target >= 1");
@@ -169,15 +173,54 @@ std::string tick_label(double v, double step) {
   return s;
 }
 
+namespace {
+thread_local FigureFormat figure_format;
+}  // namespace
+
+const FigureFormat& current_figure_format() {
+  return figure_format;
+}
+
+ScopedFigureFormat::ScopedFigureFormat(const FigureFormat& f) : saved_(figure_format) {
+  figure_format = f;
+}
+
+ScopedFigureFormat::~ScopedFigureFormat() {
+  figure_format = saved_;
+}
+
 Plot::Plot(PlotOptions options) : o_(std::move(options)) {
   if (!(std::isfinite(o_.width_mm) && o_.width_mm > 40 && std::isfinite(o_.height_mm) &&
         o_.height_mm > 30))
     throw std::invalid_argument("plot: figure must be at least 40 x 30 mm");
+  const FigureFormat& format = current_figure_format();
+  if (format.width_mm > 0 && format.width_mm != o_.width_mm) {
+    const double k = format.width_mm / o_.width_mm;
+    // The box keeps its aspect; the furniture (axes, legend rows, caption) keeps its size.
+    const double furniture = margin_axis + margin_top + 8.0;
+    o_.height_mm = std::max(furniture + 20.0, furniture + k * (o_.height_mm - furniture));
+    o_.width_mm = format.width_mm;
+    if (o_.legend_at == Corner::below && o_.width_mm < 120 && o_.legend_columns > 2) {
+      o_.legend_rows = (o_.legend_rows * o_.legend_columns + 1) / 2;
+      o_.legend_columns = 2;
+      o_.height_mm += o_.legend_rows * legend_row / 2;
+    }
+    if (o_.legend_at == Corner::below && o_.width_mm >= 120 && o_.legend_columns == 2) {
+      o_.legend_columns = 4;
+      o_.legend_rows = (o_.legend_rows + 1) / 2;
+    }
+  }
+  const bool drop_caption = !format.caption && !o_.caption.empty();
   // The caption at kCaptionPt (the report style's caption role), wrapped to the figure's width.
   o_.caption = wrap(o_.caption, o_.width_mm - 6, kCaptionPt);
   int lines = 0;
   if (!o_.caption.empty())
     lines = 1 + static_cast<int>(std::count(o_.caption.begin(), o_.caption.end(), '\n'));
+  if (drop_caption) {  // the page loses the caption's lines; the box keeps its size
+    o_.height_mm -= lines * caption_line + 1.0;
+    o_.caption.clear();
+    lines = 0;
+  }
   if (o_.legend_at == Corner::below && (o_.legend_rows < 1 || o_.legend_columns < 1))
     throw std::invalid_argument("plot: a legend below needs rows and columns >= 1");
   const double legend_h = o_.legend_at == Corner::below ? o_.legend_rows * legend_row + 1.0 : 0;
@@ -323,8 +366,15 @@ void Plot::letter(const std::vector<Vec2>& points, const std::string& text, doub
       in.push_back(p);
   }
   if (in.empty()) return;
-  const double k = std::clamp(at, 0.0, 1.0) * static_cast<double>(in.size() - 1);
-  label(in[static_cast<std::size_t>(std::lround(k))], text, side);
+  // `at` of the visible samples' arc length on paper.
+  std::vector<double> run{0.0};
+  for (std::size_t i = 1; i < in.size(); ++i)
+    run.push_back(run.back() + (to_paper(in[i]) - to_paper(in[i - 1])).norm());
+  const double goal = std::clamp(at, 0.0, 1.0) * run.back();
+  const auto it = std::lower_bound(run.begin(), run.end(), goal);
+  label(in[static_cast<std::size_t>(std::min<std::ptrdiff_t>(
+            it - run.begin(), static_cast<std::ptrdiff_t>(in.size()) - 1))],
+        text, side);
 }
 
 void Plot::point(const Vec2& p, const std::string& text, LabelAt at) {

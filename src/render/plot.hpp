@@ -59,6 +59,32 @@ struct PlotOptions {
   std::string colour_bar_label;  ///< the colour bar's title (e.g. "pitch [°]"), along the bar
 };
 
+/// How a figure is set for print: the width of the column it goes into (85 or 170 mm; 0: the
+/// figure's own) and whether its caption is drawn below it (journals set captions themselves).
+/// Figure builders construct their Plots without knowing it: the caller sets it for the
+/// builder's duration (ScopedFigureFormat, one per thread) and every Plot constructed meanwhile
+/// applies it — a narrower figure keeps its aspect (its height scales with its width) and puts a
+/// legend below the box in at most 2 columns; without a caption the page loses the caption's
+/// lines and the box keeps its size.
+struct FigureFormat {
+  double width_mm = 0;
+  bool caption = true;
+};
+
+/// The format in force on this thread (default: FigureFormat{}).
+const FigureFormat& current_figure_format();
+
+class ScopedFigureFormat {
+ public:
+  explicit ScopedFigureFormat(const FigureFormat& f);
+  ~ScopedFigureFormat();
+  ScopedFigureFormat(const ScopedFigureFormat&) = delete;
+  ScopedFigureFormat& operator=(const ScopedFigureFormat&) = delete;
+
+ private:
+  FigureFormat saved_;
+};
+
 class Plot {
  public:
   explicit Plot(PlotOptions options);
@@ -87,7 +113,8 @@ class Plot {
   /// A label without marker at data point p (skipped outside the box).
   void label(const Vec2& p, const std::string& text, LabelAt at = LabelAt::ne);
   /// A curve's letter on the curve, as the papers letter them: at the sample of `points` that
-  /// lies `at` (0..1) of the way through the samples inside the box (nothing if none is), placed
+  /// lies `at` (0..1) of the way along the samples inside the box (by their arc length on paper;
+  /// nothing if none is), placed
   /// beside it by the layout stage's placer (movable, targeting that point).
   void letter(const std::vector<Vec2>& points, const std::string& text, double at = 0.5,
               LabelAt side = LabelAt::ne);
@@ -130,6 +157,10 @@ class Plot {
   std::vector<double> bar_levels_;
   Layer colour_bar_layer() const;
 };
+
+/// Marked-up text (math_text.hpp) wrapped greedily to `width_mm` at `size_pt` in DejaVu Sans (real
+/// metrics; "\n" starts a paragraph; never inside mathematics): the lines joined by "\n".
+std::string wrap_text(const std::string& text, double width_mm, double size_pt);
 
 /// Nice tick positions (1, 2 or 5 times a power of ten) covering [lo, hi] with about `target`
 /// intervals; only the ticks inside [lo, hi] (with a 1e-9 relative slack). lo < hi, finite.

@@ -149,8 +149,12 @@ ShapedLine shape_markup(FontFace which, const std::string& utf8, double size_mm)
     const bool subscript = chars[i].script_start && !chars[i].superscript;
     if (after_italic && !italic && !subscript) pen += overhang;
     const std::size_t first = line.glyphs.size();
-    pen = shape_run(all.face(f), f, cps, size_mm * chars[i].scale, pen, chars[i].shift * size_mm,
-                    line);
+    // Scripts never below kMinScriptPt (the print minimum), nor above their line's size.
+    const double size =
+        chars[i].scale == 1.0
+            ? size_mm
+            : std::max(size_mm * chars[i].scale, std::min(size_mm, kMinScriptPt * 25.4 / 72.0));
+    pen = shape_run(all.face(f), f, cps, size, pen, chars[i].shift * size_mm, line);
     after_italic = italic;
     overhang = 0;
     if (italic && line.glyphs.size() > first) {

@@ -98,7 +98,7 @@ TEST_CASE("render.math_text.escapes_and_plain_form") {
 }
 
 TEST_CASE("render.math_text.metrics_are_the_faces_own") {
-  const double em = 3.0;  // mm
+  const double em = 4.0;  // mm (11.3 pt: its scripts, 7.9 pt, are above the 6 pt floor)
   // Without markup: exactly shape_line.
   const ShapedLine a = shape_markup(FontFace::regular, "B\u2080 (A)", em);
   const ShapedLine b = shape_line(FontFace::regular, "B\u2080 (A)", em);
@@ -138,6 +138,11 @@ TEST_CASE("render.math_text.metrics_are_the_faces_own") {
   CHECK(f.glyphs[1].font == FontFace::serif);
   CHECK(f.glyphs[1].x >= f.glyphs[0].ink_x1 - 1e-12);
   CHECK(f.glyphs[1].dy == Approx(kSupShiftEm * em));
+  // The print floor: a 7 pt label's subscript is 6 pt, not 4.9 pt; a 5 pt one's stays 5 pt.
+  const double pt = 25.4 / 72;
+  CHECK(shape_markup(FontFace::regular, "$r_A$", 7 * pt).glyphs[1].size_mm ==
+        Approx(kMinScriptPt * pt));
+  CHECK(shape_markup(FontFace::regular, "$r_A$", 5 * pt).glyphs[1].size_mm == Approx(5 * pt));
   // "l" (a letter, italic serif) and "I" differ: different glyphs and widths.
   const ShapedLine li = shape_markup(FontFace::regular, "$l$ $I$", em);
   REQUIRE(li.glyphs.size() == 3);

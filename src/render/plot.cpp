@@ -489,6 +489,8 @@ Figure Plot::finish() const {
         "caption");
 
   f.scene.layers = {data_, axes, labels_, legend, caption};
+  if (!contour_labels_.items.empty())
+    f.scene.layers.insert(f.scene.layers.begin() + 1, contour_labels_);
   if (!bar_levels_.empty()) f.scene.layers.push_back(colour_bar_layer());
   return f;
 }

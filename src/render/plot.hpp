@@ -149,6 +149,9 @@ class Plot {
   bool has_view_ = false;
   Layer data_{"data", Space::paper, {}};
   Layer labels_{"labels", Space::paper, {}};
+  /// Inline level labels of contour lines: part of the contour map (each sits in a break of its
+  /// line, on the fill), not placed labels, so not on the layer `labels`.
+  Layer contour_labels_{"contour_labels", Space::paper, {}};
   struct Entry {
     std::string role, text;
     bool is_circle = false;

@@ -123,8 +123,8 @@ void Plot::contour_lines(const ScalarGrid& grid, const std::vector<double>& leve
       double angle = std::atan2(along.y(), along.x());
       if (angle > 0.5 * std::numbers::pi) angle -= std::numbers::pi;
       if (angle <= -0.5 * std::numbers::pi) angle += std::numbers::pi;
-      labels_.add(Text{anchor, text, HAlign::centre, VAlign::middle, angle, std::nullopt},
-                  label_role);
+      contour_labels_.add(Text{anchor, text, HAlign::centre, VAlign::middle, angle, std::nullopt},
+                          label_role);
     }
   }
 }

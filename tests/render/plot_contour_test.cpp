@@ -195,7 +195,7 @@ TEST_CASE("render.plot_contour.plot_bands_labelled_lines_colour_bar_reproducible
   CHECK(lines >= 8);
   const Layer* bar = a.scene.find("colour_bar");
   REQUIRE(bar != nullptr);
-  const Layer* labels = a.scene.find("labels");
+  const Layer* labels = a.scene.find("contour_labels");
   REQUIRE(labels != nullptr);
   int contour_labels = 0;
   for (const Item& it : labels->items) contour_labels += it.role == "contour_label";

@@ -208,8 +208,7 @@ Figure fig4b(const FigureParams& p) {
                           "of Fig. 4a. $a = {} … {}$\u00a0m in steps of {}\u00a0m, slope of $s$ "
                           "= {}",
                           a0, amax, da, m),
-              "Figliolini 2023 Fig. 4b");
-  o.legend_at = Corner::top_left;
+              "Figliolini 2023 Fig. 4b", 1);
   o.y_label = "$ρ_T$ [m]";
   o.equal_aspect = false;
   Plot plot(o);
@@ -429,7 +428,7 @@ std::vector<FigureDef> figliolini_figures() {
                circ(0.1, 0.2, 30, 0), "", plain<fig9a>});
   v.push_back({"figliolini-9b",
                "Inner circular tractrix, family of circles (a, rA chosen to match Fig. 10b's axes)",
-               circ(0.1, 0.2, 150, 8), "", plain<fig9b>});
+               circ(0.1, 0.2, 90, 6), "", plain<fig9b>});
   v.push_back({"figliolini-10a",
                "Outer circular tractrix, one configuration (a, rA chosen to match Fig. 10b's axes)",
                circ(0.1, 0.2, 15, 0), "", plain<fig10a>});

@@ -23,6 +23,8 @@ constexpr double two_pi = 6.283185307179586;
 // A segment of a sampled curve longer than this (paper mm) with both ends outside the box is a
 // jump, not a piece of the curve (plot.hpp).
 constexpr double kLeaveMm = 2.0;
+// ... and a jump is at least this many times the curve's median segment.
+constexpr double kJumpFactor = 8.0;
 
 /// The printed width (mm) of one line of marked-up text at `size_pt` in DejaVu Sans.
 double text_width(const std::string& line, double size_pt) {
@@ -281,6 +283,18 @@ void Plot::curve(const std::vector<Vec2>& points, const std::string& role,
     return v.x() >= box_.x && v.x() <= box_.x + box_.width && v.y() >= box_.y &&
            v.y() <= box_.y + box_.height;
   };
+  // A jump is also much longer than the curve's typical (median) segment: the corners of an
+  // explicit polyline (a few points, long sides) are never jumps.
+  double typical = 0;
+  if (sampled) {
+    std::vector<double> lengths;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (finite(pts[i - 1]) && finite(pts[i])) lengths.push_back((pts[i] - pts[i - 1]).norm());
+    if (!lengths.empty()) {
+      std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+      typical = lengths[lengths.size() / 2];
+    }
+  }
   for (std::size_t i = 1; i < pts.size(); ++i) {
     Vec2 p = pts[i - 1], q = pts[i];
     if (!finite(p) || !finite(q) || (p - q).norm() > 1e4) {
@@ -296,7 +310,9 @@ void Plot::curve(const std::vector<Vec2>& points, const std::string& role,
       reversal = d.dot(before) < 0 && d.dot(after) < 0 &&
                  len > std::max({1.0, before.norm(), after.norm()});
     }
-    if (sampled && (reversal || len > diagonal || (len > kLeaveMm && !inside(p) && !inside(q)))) {
+    const bool long_jump = len > kJumpFactor * typical;
+    if (sampled && long_jump &&
+        (reversal || len > diagonal || (len > kLeaveMm && !inside(p) && !inside(q)))) {
       flush();
       continue;
     }

@@ -97,8 +97,10 @@ class Plot {
   /// A sampled curve (open, more than two points) is also broken at jumps — poles, branch
   /// changes — so no chord is drawn across them: where a segment is longer than the box's
   /// diagonal on paper, leaves the box at both ends while longer than 2 mm, or runs against both
-  /// its neighbours while longer than either and 1 mm (a finely sampled curve does none
-  /// of these: sample at most ~1 mm apart on paper). Two points are a straight line,
+  /// its neighbours while longer than either and 1 mm — when the segment is also more than 8
+  /// times the curve's median segment (a finely sampled curve does none of these: sample at most
+  /// ~1 mm apart on paper; an explicit polyline of a few long sides is drawn whole). Two points
+  /// are a straight line,
   /// always drawn. A non-empty `legend` adds a legend entry with this role.
   void curve(const std::vector<Vec2>& points, const std::string& role,
              const std::string& legend = {}, bool closed = false);

@@ -63,9 +63,12 @@ TEST_CASE("render.plot.straight_lines_and_circles_are_whole") {
   plot.view(-1, 1, -1, 1);
   plot.segment({-50, -50}, {50, 50}, "curve");  // both ends far outside: still the diagonal
   plot.circle({0, 0}, 0.5, "circle");
+  // An explicit polyline of long sides (a road edge: down from far above, then along): whole.
+  plot.curve({{0.5, 50}, {0.5, -0.5}, {50, -0.5}}, "curve");
   const Figure f = plot.finish();
   const auto lines = drawn(f);
-  REQUIRE(lines.size() == 2);
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[2].size() == 3);
   CHECK(lines[0].size() == 2);
   const PaperRect b = plot.box();
   CHECK((lines[0].back() - lines[0].front()).norm() == Approx(std::hypot(b.height, b.height)));

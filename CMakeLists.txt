@@ -6,7 +6,8 @@ set(OFFTRACK_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 option(OFFTRACK_WERROR "Treat warnings as errors" OFF)
 option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
 option(OFFTRACK_BUILD_BENCH "Build the benchmarks" ${OFFTRACK_IS_TOP_LEVEL})
-option(OFFTRACK_UNITY_BUILD "Compile the command's files together (src/cli/CMakeLists.txt)" ON)
+option(OFFTRACK_UNITY_BUILD "Compile each library's, the command's and each test suite's files together
+       in batches (a unity build: cmake/OfftrackSources.cmake)" ON)
 option(OFFTRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

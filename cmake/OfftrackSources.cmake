@@ -11,3 +11,15 @@ function(offtrack_check_sources dir)
     endif()
   endforeach()
 endfunction()
+
+# A unity build: the files of `target` are compiled together, `batch` at a time, so the heavy
+# headers they share (Eigen, Boost.Odeint/Math, toml++, Catch2, fmt) are parsed once per batch
+# instead of once per file. Batches keep both cores busy and keep an incremental rebuild small.
+# Every file keeps its own anonymous namespace names distinct from its neighbours' for this
+# (a clash is a compile error, never a silent merge). OFFTRACK_UNITY_BUILD=OFF compiles file by file.
+#
+#   offtrack_unity_build(<target> <batch size>)
+function(offtrack_unity_build target batch)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${OFFTRACK_UNITY_BUILD}
+                                             UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE ${batch})
+endfunction()

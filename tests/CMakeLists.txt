@@ -17,6 +17,9 @@ target_compile_definitions(offtrack_test_common INTERFACE
 
 add_library(offtrack_catch_main OBJECT catch_main.cpp)
 target_link_libraries(offtrack_catch_main PUBLIC offtrack_test_common)
+# Catch2's runner (the whole framework implementation, ~30 CPU-s at -O3) is not what the tests
+# measure: -O1 takes a third off its compile time; the code under test keeps the build type's flags.
+target_compile_options(offtrack_catch_main PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 # The precompiled header has a target of its own (catch_main.cpp defines CATCH_CONFIG_MAIN before
 # including Catch2, so it cannot use it); pch.cpp is empty.
 add_library(offtrack_test_pch OBJECT pch.cpp)
@@ -33,6 +36,7 @@ function(offtrack_add_test_suite area)
   add_executable(test_${area} ${suite_SOURCES} $<TARGET_OBJECTS:offtrack_catch_main>)
   target_link_libraries(test_${area} PRIVATE offtrack_test_common ${suite_LIBS})
   target_precompile_headers(test_${area} REUSE_FROM offtrack_test_pch)
+  offtrack_unity_build(test_${area} 8)
   if(TARGET offtrack)
     add_dependencies(test_${area} offtrack)
   endif()

@@ -24,11 +24,10 @@ set(OFFTRACK_CLI_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_CLI_SOURCES})
 add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
 # The command sits at the top of the build tree: build/offtrack. Its files are compiled together
-# in batches of 8 (a unity build), so CLI11 — most of their compile time — is parsed twice
+# in batches of 10 (a unity build), so CLI11 — most of their compile time — is parsed twice
 # instead of once per subcommand.
-set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
-                                          UNITY_BUILD ${OFFTRACK_UNITY_BUILD}
-                                          UNITY_BUILD_BATCH_SIZE 8)
+set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+offtrack_unity_build(offtrack 10)
 target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io offtrack::render offtrack::compose
                                        CLI11::CLI11 fmt::fmt offtrack_warnings)
 target_compile_definitions(offtrack PRIVATE OFFTRACK_VERSION="${PROJECT_VERSION}")

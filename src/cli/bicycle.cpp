@@ -78,17 +78,28 @@ bike::PitchSolution pitch_of(const Setup& s) {
   }
 }
 
+// The keys every JSON answer starts with: which bicycle, at which roll and steer (degrees).
+void write_pose_keys(io::JsonWriter& w, const BicycleOptions& o, const Setup& s) {
+  w.key("bicycle");
+  w.value(s.name);
+  w.key("roll_deg");
+  w.value(o.roll_deg);
+  w.key("steer_deg");
+  w.value(o.steer_deg);
+}
+
+// The output named by -o; the parameter file is an input it must never replace.
+io::AtomicOutput open_output(const BicycleOptions& o) {
+  return io::AtomicOutput(
+      o.output, o.params.empty() ? std::vector<std::string>{} : std::vector<std::string>{o.params});
+}
+
 void write_pitch(std::ostream& os, const BicycleOptions& o, const Setup& s,
                  const bike::PitchSolution& r) {
   if (o.json) {
     io::JsonWriter w(os);
     w.begin_object();
-    w.key("bicycle");
-    w.value(s.name);
-    w.key("roll_deg");
-    w.value(o.roll_deg);
-    w.key("steer_deg");
-    w.value(o.steer_deg);
+    write_pose_keys(w, o, s);
     w.key("pitch_rad");
     w.value(r.pitch);
     w.key("pitch_deg");
@@ -125,8 +136,7 @@ void write_pitch(std::ostream& os, const BicycleOptions& o, const Setup& s,
 int run_pitch(const BicycleOptions& o) {
   const Setup s = setup(o);
   const bike::PitchSolution r = pitch_of(s);
-  io::AtomicOutput out(
-      o.output, o.params.empty() ? std::vector<std::string>{} : std::vector<std::string>{o.params});
+  io::AtomicOutput out = open_output(o);
   write_pitch(out.stream(), o, s, r);
   out.commit();
   return exit_ok;
@@ -138,18 +148,12 @@ int run_constraints(const BicycleOptions& o) {
   pitch_of(s);  // bad roll/steer reported as input errors
   const bike::Coords<double> x = bike::configuration(s.params, s.roll, s.steer, yaw);
   const bike::ConstraintMatrix A = bike::constraint_matrix(s.params, x);
-  io::AtomicOutput out(
-      o.output, o.params.empty() ? std::vector<std::string>{} : std::vector<std::string>{o.params});
+  io::AtomicOutput out = open_output(o);
   std::ostream& os = out.stream();
   if (o.json) {
     io::JsonWriter w(os);
     w.begin_object();
-    w.key("bicycle");
-    w.value(s.name);
-    w.key("roll_deg");
-    w.value(o.roll_deg);
-    w.key("steer_deg");
-    w.value(o.steer_deg);
+    write_pose_keys(w, o, s);
     w.key("yaw_deg");
     w.value(o.yaw_deg);
     w.key("x");

@@ -22,7 +22,7 @@ namespace {
 namespace bike = geom::bicycle;
 using bike::Vec3;
 
-constexpr double pi = std::numbers::pi;
+using geom::pi;
 
 ScalarGrid degrees_grid(const bike::PitchGrid& g, const std::vector<double>& values_rad) {
   ScalarGrid s;

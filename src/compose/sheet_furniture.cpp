@@ -18,16 +18,15 @@ namespace {
 using geom::Vec2;
 
 constexpr double kPad = 2.5;  // mm inside boxes
-constexpr double kPtToMm = 25.4 / 72.0;
 
 double line_height(const Style& style, const std::string& role) {
-  return 1.35 * style.role(role).font_size_pt * kPtToMm;
+  return 1.35 * style.role(role).font_size_pt * render::mm_per_pt;
 }
 
 // Greedy word wrap to at most `width_mm` at the given size (average glyph ~0.6 em, bold included).
 std::vector<std::string> wrap(const std::string& text, double width_mm, double size_pt) {
-  const auto max_chars =
-      std::max<std::size_t>(10, static_cast<std::size_t>(width_mm / (0.6 * size_pt * kPtToMm)));
+  const auto max_chars = std::max<std::size_t>(
+      10, static_cast<std::size_t>(width_mm / (0.6 * size_pt * render::mm_per_pt)));
   std::vector<std::string> lines;
   std::string line, word;
   auto flush_word = [&] {

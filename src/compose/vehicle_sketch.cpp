@@ -14,8 +14,6 @@ namespace {
 using geom::Vec2;
 using namespace render;
 
-constexpr double kPtToMm = 25.4 / 72.0;
-
 std::string value(double metres, io::Units u) {
   const double v = metres / io::metres_per(u);
   return u == io::Units::ft ? fmt::format("{:.1f}", v) : fmt::format("{:.2f}", v);
@@ -26,7 +24,7 @@ double text_width(const std::string& text, double size_pt) {
   std::size_t glyphs = 0;
   for (unsigned char c : text)
     if ((c & 0xC0) != 0x80) ++glyphs;
-  return 0.62 * size_pt * kPtToMm * static_cast<double>(glyphs);
+  return 0.62 * size_pt * render::mm_per_pt * static_cast<double>(glyphs);
 }
 
 }  // namespace
@@ -47,8 +45,8 @@ double add_vehicle_sketch(Layer& drawing, Layer& dims, Layer& labels, const geom
   }
   const double length = rear - front;
   const double dim_pt = style.role("radii_dimensions").font_size_pt;
-  const double row = dim_pt * kPtToMm * 1.6 + 1.5;  // one row of dimensions, mm
-  const double caption_h = style.role("legend").font_size_pt * kPtToMm * 1.5;
+  const double row = dim_pt * render::mm_per_pt * 1.6 + 1.5;  // one row of dimensions, mm
+  const double caption_h = style.role("legend").font_size_pt * render::mm_per_pt * 1.5;
   // Rows: the caption and the overall length above; three rows of dimensions below (wheelbases,
   // overhangs, hitch offsets); width and track at the ends.
   const double left_room = row + 2, right_room = row + 2;

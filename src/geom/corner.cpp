@@ -24,7 +24,6 @@ namespace offtrack::geom {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr int kSamplesPerPhase = 4000;
 
 void require(bool ok, const char* what) {
@@ -79,14 +78,14 @@ Vec2 simple_turn_point(double L, double W, double s) {
 }
 
 double simple_turn_y(double L, double x) {
-  if (!(x > 0 && x <= L)) return nan;
+  if (!(x > 0 && x <= L)) return undefined;
   const double r = x / L;
   return L * (std::acosh(1.0 / r) - std::sqrt(1.0 - r * r));  // (6.7)
 }
 
 std::array<double, 2> simple_turn_s_at_x(double L, double W, double x) {
   const double den = x * x - W * W, rad = L * L + W * W - x * x;
-  if (!(den > 0 && rad >= 0)) return {nan, nan};
+  if (!(den > 0 && rad >= 0)) return {undefined, undefined};
   const double root = x * std::sqrt(rad);
   return {L * std::asinh((L * W - root) / den), L * std::asinh((L * W + root) / den)};  // (6.11)
 }
@@ -200,7 +199,7 @@ CornerLanes narrowest_equal_lanes(double gamma, const CornerBody& body) {
                        "Alexander-Maddocks 1988 section 7 do not give the optimal strategy)"
                      : "a corner of the body crosses the outer boundary on the distinguished "
                        "trajectory";
-    out.width = nan;
+    out.width = undefined;
     out.limiting = tr.distinguished().pose;
     return out;
   }

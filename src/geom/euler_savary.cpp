@@ -16,18 +16,16 @@ namespace offtrack::geom {
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
 /// Signed curvature of a path with velocity v and acceleration dv (per unit parameter).
 double curvature(const Vec2& v, const Vec2& dv) {
   const double speed = v.norm();
-  return speed > 0 ? cross(v, dv) / (speed * speed * speed) : nan;
+  return speed > 0 ? cross(v, dv) / (speed * speed * speed) : undefined;
 }
 
 /// Rate of the direction angle of v.
 double turn_rate(const Vec2& v, const Vec2& dv) {
   const double sq = v.squaredNorm();
-  return sq > 0 ? cross(v, dv) / sq : nan;
+  return sq > 0 ? cross(v, dv) / sq : undefined;
 }
 
 }  // namespace
@@ -73,12 +71,12 @@ UnitInstant unit_instant(const Trajectory& trajectory, double s, std::size_t j) 
       k.theta0 = along >= 0 ? 0.0 : pi;
       k.theta1 = k.v_front.squaredNorm() > 0
                      ? wrap_pi(std::atan2(k.v_front.y(), k.v_front.x()) - th)
-                     : nan;
+                     : undefined;
       k.omega1 = turn_rate(k.v_front, dv_front) - Omega;
       k.kappa0 = curvature(k.v_rear, dv_rear);
       k.kappa1 = curvature(k.v_front, dv_front);
       if (k.translating) {
-        k.centre = Vec2(nan, nan);
+        k.centre = Vec2(undefined, undefined);
         k.r0 = std::copysign(std::numeric_limits<double>::infinity(), along);
         k.r1 = std::numeric_limits<double>::infinity();
       } else {
@@ -105,7 +103,7 @@ UnitInstant unit_instant(const Trajectory& trajectory, double s, std::size_t j) 
 EulerSavaryResiduals euler_savary_residuals(const UnitInstant& k) {
   EulerSavaryResiduals r;
   if (k.translating) {
-    r.es0 = r.es1 = r.cr0 = r.cr1 = nan;
+    r.es0 = r.es1 = r.cr0 = r.cr1 = undefined;
     return r;
   }
   r.es0 = k.kappa0 * k.r0 - 1.0;                         // (3.7) = (3.1) with omega_0 = 0

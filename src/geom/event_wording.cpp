@@ -68,4 +68,8 @@ std::string headline(const Event& event, const Vehicle& vehicle,
   return {};
 }
 
+std::string format_xy(const Vec2& p) {
+  return fmt::format("({:.3f}, {:.3f})", p.x(), p.y());
+}
+
 }  // namespace offtrack::geom

@@ -50,4 +50,7 @@ std::string describe(const Event& event, const Vehicle& vehicle, double metres_p
 std::string headline(const Event& event, const Vehicle& vehicle,
                      const std::function<std::string(double metres)>& length);
 
+/// A plan point in a message, metres to the millimetre: "(12.345, -6.789)".
+std::string format_xy(const Vec2& p);
+
 }  // namespace offtrack::geom

@@ -9,6 +9,8 @@
 #include <deque>
 #include <limits>
 
+#include "geom/events.hpp"
+
 namespace offtrack::geom {
 
 namespace {
@@ -189,10 +191,6 @@ std::vector<Vec2> intersect(const Offset& a, const Offset& b) {
   return out;
 }
 
-std::string xy(const Vec2& p) {
-  return fmt::format("({:.3f}, {:.3f})", p.x(), p.y());
-}
-
 /// Replaces the corner between elements a (before) and b (after) by a fillet of radius R turning
 /// to `side` (+1 left): trims a's end and b's start, returns the fillet. `near` picks among the
 /// offset intersections. Throws CornerError when the fillet does not fit.
@@ -201,8 +199,8 @@ Element fillet(Element& a, Element& b, double R, int side, const Vec2& near, std
   std::vector<Vec2> centres = intersect(offset_of(a, d), offset_of(b, d));
   if (centres.empty())
     throw CornerError(
-        fmt::format("no arc of radius {:.3f} m is tangent to both legs at {}", R, xy(near)), piece,
-        near);
+        fmt::format("no arc of radius {:.3f} m is tangent to both legs at {}", R, format_xy(near)),
+        piece, near);
   std::sort(centres.begin(), centres.end(), [&](const Vec2& x, const Vec2& y) {
     return (x - near).squaredNorm() < (y - near).squaredNorm();
   });
@@ -260,7 +258,7 @@ FollowResult follow(const std::vector<PolylinePiece>& pieces, const FollowOption
     Element a = es[i - 1], b = es[i + 1];
     const Element f = fillet(a, b, o.min_radius, side, mid, i);
     out.notes.push_back(fmt::format("{}: replaced by a fillet of radius {:.3f} m from {} to {}",
-                                    what, o.min_radius, xy(f.p), xy(b.p)));
+                                    what, o.min_radius, format_xy(f.p), format_xy(b.p)));
     es[i - 1] = a;
     es[i] = f;
     es[i + 1] = b;
@@ -282,7 +280,7 @@ FollowResult follow(const std::vector<PolylinePiece>& pieces, const FollowOption
                           b.piece, v);
       const Element f = fillet(a, b, o.min_radius, jump > 0 ? 1 : -1, v, b.piece);
       out.notes.push_back(fmt::format("{}: filleted with radius {:.3f} m from {} to {}", what,
-                                      o.min_radius, xy(f.p), xy(b.p)));
+                                      o.min_radius, format_xy(f.p), format_xy(b.p)));
       if (a.length <= 0) done.pop_back();
       done.push_back(f);
     }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geom/events.hpp"
 #include "geom/jet.hpp"
 #include "geom/solve.hpp"
 
@@ -98,10 +99,6 @@ struct Sample {
   std::size_t seg;
   double u, t_next;  ///< guide arc length; step to the next sample in the same segment (0: none)
 };
-
-std::string xy(const Vec2& p) {
-  return fmt::format("({:.3f}, {:.3f})", p.x(), p.y());
-}
 
 /// A clothoid from pose a that ends at pose b: Newton on (length, kappa_a, kappa_b).
 Segment fit_clothoid(const Pose& a, const Pose& b, double length, double ka, double kb, int dir) {
@@ -219,7 +216,7 @@ RearGuided solve_rear_guided(const Vehicle& v, const Path& guide, double step) {
       throw RearGuideError(
           fmt::format("the vehicle cannot follow the rear path at u = {:.3f} m, guide point {}: "
                       "the steering would have to reach 90 degrees or more",
-                      sm.u, xy(guide_point)),
+                      sm.u, format_xy(guide_point)),
           sm.u, guide_point);
     l.h = std::atan2(sigma * vy, sigma * vx);
     // Facing heading continuous, near the lead unit's axis.
@@ -251,7 +248,8 @@ RearGuided solve_rear_guided(const Vehicle& v, const Path& guide, double step) {
         throw RearGuideError(
             fmt::format("the guide's curvature jumps at u = {:.3f} m, point {}: to follow it the "
                         "lead point would have to jump {:.3f} m sideways",
-                        samples[k].u, xy(guide.at(samples[k].u, samples[k].seg).position), jump_p),
+                        samples[k].u, format_xy(guide.at(samples[k].u, samples[k].seg).position),
+                        jump_p),
             samples[k].u, guide.at(samples[k].u, samples[k].seg).position);
       const double dh = b.h - at.heading;
       if (std::abs(dh) > 1e-12) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace offtrack::geom {
@@ -13,6 +14,10 @@ namespace offtrack::geom {
 using Vec2 = Eigen::Vector2d;
 
 inline constexpr double pi = std::numbers::pi;
+
+/// The value of a quantity that is undefined at this configuration (a quiet NaN; the writers
+/// report it as null with the reason, never as a number).
+inline constexpr double undefined = std::numeric_limits<double>::quiet_NaN();
 
 /// Unit vector at angle `a` (radians, CCW from +x).
 inline Vec2 unit(double a) {

@@ -12,7 +12,7 @@ namespace offtrack::io {
 
 namespace {
 
-BicycleParamsFile read(const Table& t) {
+BicycleParamsFile params_from(const Table& t) {
   t.only({"name", "source", "wheelbase", "trail", "caster_deg", "rear_wheel_radius",
           "rear_crown_radius", "front_wheel_radius", "front_crown_radius"});
   BicycleParamsFile out;
@@ -64,11 +64,11 @@ BicycleParamsFile read(const Table& t) {
 }  // namespace
 
 BicycleParamsFile read_bicycle_params(const std::string& path) {
-  return read(parse_file(path));
+  return params_from(parse_file(path));
 }
 
 BicycleParamsFile read_bicycle_params_string(std::string_view text, const std::string& name) {
-  return read(parse_string(text, name));
+  return params_from(parse_string(text, name));
 }
 
 }  // namespace offtrack::io

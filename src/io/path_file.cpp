@@ -118,7 +118,7 @@ FollowSpec read_follow(const Table& seg, double to_m) {
   return f;
 }
 
-PathFile read(const Table& root) {
+PathFile path_from(const Table& root) {
   if (root.has("unit") && !root.has("segment"))
     throw root.error("unit", "this is a vehicle file, not a path file", "give it to --vehicle");
   root.only({"units", "start", "segment", "guide", "corners", "speed_kmh"});
@@ -226,11 +226,11 @@ PathFile read(const Table& root) {
 }  // namespace
 
 PathFile read_path(const std::string& path) {
-  return read(parse_file(path));
+  return path_from(parse_file(path));
 }
 
 PathFile read_path_string(std::string_view text, const std::string& name) {
-  return read(parse_string(text, name));
+  return path_from(parse_string(text, name));
 }
 
 void check_against(const PathFile& path, const geom::Vehicle& vehicle) {

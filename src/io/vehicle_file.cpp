@@ -62,7 +62,7 @@ geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, doubl
   return u;
 }
 
-VehicleFile read(const Table& root) {
+VehicleFile vehicle_from(const Table& root) {
   if (root.has("segment") && !root.has("unit"))
     throw root.error("segment", "this is a path file, not a vehicle file", "give it to --path");
   root.only({"name", "units", "source", "notes", "unit", "steer_rate_deg_s", "lock_to_lock_s"});
@@ -104,11 +104,11 @@ VehicleFile read(const Table& root) {
 }  // namespace
 
 VehicleFile read_vehicle(const std::string& path) {
-  return read(parse_file(path));
+  return vehicle_from(parse_file(path));
 }
 
 VehicleFile read_vehicle_string(std::string_view text, const std::string& name) {
-  return read(parse_string(text, name));
+  return vehicle_from(parse_string(text, name));
 }
 
 }  // namespace offtrack::io

@@ -30,8 +30,7 @@ namespace offtrack::render::detail {
 
 namespace {
 
-constexpr double mm_per_pt = 25.4 / 72.0;
-constexpr double pt_per_mm = 72.0 / 25.4;
+constexpr double pt_per_mm = 1 / mm_per_pt;
 
 // ---- RAII -------------------------------------------------------------------------------------
 
@@ -282,9 +281,10 @@ void closed_shape(cairo_t* cr, const Frame& f, const RoleStyle& s, FillRule rule
   stroke(cr, s);
 }
 
-class Painter {
+class CairoPainter {
  public:
-  Painter(cairo_t* cr, const Style& style, const Frame& f, Rgba paper_colour, bool solid = false)
+  CairoPainter(cairo_t* cr, const Style& style, const Frame& f, Rgba paper_colour,
+               bool solid = false)
       : cr_(cr), style_(style), f_(f), paper_colour_(paper_colour), solid_(solid) {}
 
   void draw(const LaidItem& item) {
@@ -525,7 +525,7 @@ std::string draw_with_cairo(const Layout& layout, const Style& style, const Page
       cairo_fill(cr.get());
     }
     for (const LaidLayer& layer : layout.layers) {
-      Painter painter(cr.get(), style, Frame{h, &placement, layer.space}, paper_colour(style));
+      CairoPainter painter(cr.get(), style, Frame{h, &placement, layer.space}, paper_colour(style));
       for (const LaidItem& item : layer.items) painter.draw(item);
     }
     check(cairo_status(cr.get()), "drawing");
@@ -561,8 +561,8 @@ InkRaster rasterize_ink(const std::vector<LaidLayer>& layers, const Style& style
     const FontOptions fo = font_options();
     cairo_set_font_options(cr.get(), fo.get());
     for (const LaidLayer& layer : layers) {
-      Painter painter(cr.get(), style, Frame{h, &placement, layer.space}, paper_colour(style),
-                      true);
+      CairoPainter painter(cr.get(), style, Frame{h, &placement, layer.space}, paper_colour(style),
+                           true);
       for (const LaidItem& item : layer.items)
         if (item.obstacle) painter.draw(item);
     }

@@ -30,7 +30,6 @@ namespace offtrack::render::detail {
 
 namespace {
 
-constexpr double mm_per_pt = 25.4 / 72.0;
 // DejaVu Sans (the font of the other formats): cap height 1493 and descent 483 of 2048 units/em.
 constexpr double cap_per_em = 1493.0 / 2048.0;
 constexpr double descent_per_em = 483.0 / 2048.0;
@@ -337,9 +336,9 @@ struct DrawingUnits {
   }
 };
 
-class Painter {
+class DxfPainter {
  public:
-  Painter(DL_Dxf& dxf, StringWriter& dw, const Style& style, const DrawingUnits& u)
+  DxfPainter(DL_Dxf& dxf, StringWriter& dw, const Style& style, const DrawingUnits& u)
       : dxf_(dxf), dw_(dw), style_(style), u_(u) {}
 
   void draw(const LaidItem& item, const std::string& layer) {
@@ -849,7 +848,7 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   dw.sectionEnd();
 
   dw.sectionEntities();
-  Painter painter(dxf, dw, style, u);
+  DxfPainter painter(dxf, dw, style, u);
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     if (scene.layers[i].space != Space::world) continue;
     for (const LaidItem& item : scene.layers[i].items) painter.draw(item, dxf_layers[i]);

@@ -18,7 +18,6 @@ namespace offtrack::render {
 
 namespace {
 
-constexpr double mm_per_pt = 25.4 / 72.0;
 constexpr double kLineSpacing = 1.2;  // x the em, between baselines of multi-line text
 constexpr double kHaloPadMm = 0.5;    // halo beyond the label's ink
 constexpr double kLabelGapMm = 0.5;   // placed labels keep this far from each other (plus cells)

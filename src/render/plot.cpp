@@ -11,9 +11,8 @@ namespace offtrack::render {
 
 namespace {
 
-constexpr double pt_mm = 25.4 / 72.0;
 constexpr double margin_left = 14.5, margin_right = 3.0, margin_top = 3.0, margin_axis = 10.0;
-constexpr double caption_line = 9.0 * 1.25 * pt_mm;
+constexpr double caption_line = 9.0 * 1.25 * mm_per_pt;
 constexpr double legend_row = 3.3;
 constexpr double two_pi = 6.283185307179586;
 
@@ -161,7 +160,8 @@ Plot::Plot(PlotOptions options) : o_(std::move(options)) {
         o_.height_mm > 30))
     throw std::invalid_argument("plot: figure must be at least 40 x 30 mm");
   // A caption at 9 pt: about 0.55 em a character in DejaVu Sans.
-  o_.caption = wrap(o_.caption, static_cast<std::size_t>((o_.width_mm - 4) / (0.5 * 9.0 * pt_mm)));
+  o_.caption =
+      wrap(o_.caption, static_cast<std::size_t>((o_.width_mm - 4) / (0.5 * 9.0 * mm_per_pt)));
   int lines = 0;
   if (!o_.caption.empty())
     lines = 1 + static_cast<int>(std::count(o_.caption.begin(), o_.caption.end(), '\n'));

@@ -14,7 +14,6 @@ namespace offtrack::render {
 
 namespace {
 
-constexpr double pt_mm = 25.4 / 72.0;
 constexpr double bar_gap = 2.5, bar_width = 3.5;
 
 void check_levels(const std::vector<double>& levels, const char* what) {
@@ -86,7 +85,7 @@ void Plot::contour_lines(const ScalarGrid& grid, const std::vector<double>& leve
       if (len > best) best = len, longest = l;
     }
     const std::string text = tick_label(level, step);
-    const double half = 0.5 * 0.55 * 6.0 * pt_mm * static_cast<double>(text.size()) + 0.8;
+    const double half = 0.5 * 0.55 * 6.0 * mm_per_pt * static_cast<double>(text.size()) + 0.8;
     Vec2 anchor{NAN, NAN}, along{1, 0};
     if (!label_role.empty() && longest < lines.size() && best > 6 * half) {
       const auto& line = lines[longest];

@@ -25,6 +25,9 @@ namespace offtrack::render {
 
 using geom::Vec2;
 
+/// Millimetres per typographic point (1 pt = 1/72 in): text sizes are in pt, paper in mm.
+inline constexpr double mm_per_pt = 25.4 / 72.0;
+
 /// A closed ring (last point joins the first; do not repeat it). Orientation does not matter for
 /// FillRule::even_odd; for FillRule::nonzero holes must wind opposite to their outer ring.
 using Ring = std::vector<Vec2>;

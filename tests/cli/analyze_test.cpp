@@ -14,16 +14,18 @@
 #include "io/vehicle_file.hpp"
 #include "run.hpp"
 
+using offtrack::test::ft;
+using offtrack::test::python;
 using offtrack::test::run;
 using offtrack::test::slurp;
 using offtrack::test::source_file;
+using offtrack::test::table1;
 using offtrack::test::TempDir;
+using offtrack::test::turn90;
 
 using json = nlohmann::json;
 
 namespace {
-
-constexpr double ft = 0.3048;
 
 /// The metrics `offtrack analyze` computes with its defaults, through the library.
 offtrack::geom::Metrics library_metrics(const std::string& vehicle, const std::string& path) {
@@ -37,27 +39,15 @@ offtrack::geom::Metrics library_metrics(const std::string& vehicle, const std::s
   return geom::analyze(traj, swept, 0.05);
 }
 
-const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
-const std::string turn90 = source_file("templates/maneuvers/sayers-fig11-90.toml");
-
 /// Envelope tolerance (0.005 m) in feet, and a little for rounding.
 constexpr double tol_ft = 0.005 / 0.3048 + 1e-9;
 
 /// The number after `"key": ` in `json` (NaN if absent): a spot read for the template tests.
-double number_after(const std::string& json, const std::string& key) {
+double json_number_after(const std::string& json, const std::string& key) {
   const std::string k = "\"" + key + "\": ";
   const auto i = json.find(k);
   if (i == std::string::npos) return std::nan("");
   return std::strtod(json.c_str() + i + k.size(), nullptr);
-}
-
-/// Runs a python program on `file` with `interpreter`; its exit status (0: every assertion held).
-int python(const std::string& program, const std::string& file,
-           const std::string& interpreter = "python3") {
-  const std::string cmd = interpreter + " -c " + offtrack::test::shell_quote(program) + " " +
-                          offtrack::test::shell_quote(file);
-  const int status = std::system(cmd.c_str());
-  return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace
@@ -224,21 +214,22 @@ TEST_CASE("cli.analyze.template_gives_the_design_turn") {
   INFO("stderr: " << r.err);
   REQUIRE(r.code == 0);
   const std::string& j = r.out;
-  CHECK(number_after(j, "ctr") == 41.0);  // built on the published CTR
+  CHECK(json_number_after(j, "ctr") == 41.0);  // built on the published CTR
   CHECK_THAT(j, Catch::Contains("\"built_on\": \"ctr\""));
   CHECK_THAT(j, Catch::Contains("\"exit_rule\": \"settled\""));
-  CHECK(number_after(j, "published_outer_front_wheel_radius") == 44.8);
+  CHECK(json_number_after(j, "published_outer_front_wheel_radius") == 44.8);
   // Steady outer front wheel on CTR 41.0, L1 19.5, track 8.5 (closed form, design_turn.hpp).
   const double rear = std::sqrt(41.0 * 41.0 - 19.5 * 19.5);
-  CHECK(number_after(j, "outer_front_wheel_steady") ==
+  CHECK(json_number_after(j, "outer_front_wheel_steady") ==
         Approx(std::hypot(rear + 4.25, 19.5)).epsilon(1e-12));
-  CHECK(number_after(j, "design_radius") == Approx(std::hypot(rear + 4.25, 19.5)).epsilon(1e-12));
+  CHECK(json_number_after(j, "design_radius") ==
+        Approx(std::hypot(rear + 4.25, 19.5)).epsilon(1e-12));
   // 2011 Green Book Table 2-2a: minimum inside radius 7.4 ft.
-  CHECK(number_after(j, "min_inside_radius") == Approx(7.4).margin(0.5));
-  CHECK(number_after(j, "swept_path_width") ==
-        Approx(
-            number_after(j, "outer_front_overhang_radius") -
-            std::min(number_after(j, "min_inside_radius"), number_after(j, "swept_inner_radius"))));
+  CHECK(json_number_after(j, "min_inside_radius") == Approx(7.4).margin(0.5));
+  CHECK(json_number_after(j, "swept_path_width") ==
+        Approx(json_number_after(j, "outer_front_overhang_radius") -
+               std::min(json_number_after(j, "min_inside_radius"),
+                        json_number_after(j, "swept_inner_radius"))));
 
   const auto t = run(tmp, {"analyze", source_file("templates/aashto/wb-62.toml")});
   REQUIRE(t.code == 0);

@@ -29,7 +29,7 @@ std::string vehicle(double wheelbase, double front_overhang, double length, doub
 
 /// The number at `key` in the JSON text, searched depth-first through nested objects (the keys
 /// asked for are unique in `offtrack corner`'s output). Fails the test when absent.
-double json_number(const std::string& text, const std::string& key) {
+double json_number_deep(const std::string& text, const std::string& key) {
   const nlohmann::json doc = nlohmann::json::parse(text);
   const nlohmann::json* found = nullptr;
   auto search = [&](const nlohmann::json& node, auto&& self) -> void {
@@ -60,7 +60,7 @@ TEST_CASE("cli.corner.json_keys") {
         "\"inner_wheel\": [", "\"trade_off\": [", "\"exit_backing\": ", "\"rear_overhang\": 2.5"})
     CHECK_THAT(r.out, Catch::Contains(key));
   // The library's answer, to the printed precision.
-  const double w = json_number(r.out, "lane_width");
+  const double w = json_number_deep(r.out, "lane_width");
   CHECK(w ==
         Approx(offtrack::geom::narrowest_equal_lanes(offtrack::geom::pi / 2, {2.5, 9.7, 2.6}).width)
             .epsilon(1e-15));
@@ -73,7 +73,7 @@ TEST_CASE("cli.corner.axle_at_rear_end_matches_6_12") {
   const auto v = tmp.write("v.toml", vehicle(6.0, 1.5, 7.5, 2.0));
   const auto r = run(tmp, {"corner", "--vehicle", v, "--angle", "90", "--json"});
   REQUIRE(r.code == 0);
-  const double w = json_number(r.out, "lane_width");
+  const double w = json_number_deep(r.out, "lane_width");
   CHECK(std::abs(offtrack::geom::simple_turn_min_from_width(7.5, 2.0, w) - w) < 1e-9);
 }
 
@@ -88,8 +88,8 @@ TEST_CASE("cli.corner.table_and_units") {
   const auto me = run(tmp, {"corner", "--vehicle", bus, "--angle", "120", "--json"});
   REQUIRE(ft.code == 0);
   CHECK_THAT(ft.out, Catch::Contains("\"units\": \"ft\""));
-  CHECK(json_number(ft.out, "lane_width") * 0.3048 ==
-        Approx(json_number(me.out, "lane_width")).epsilon(1e-14));
+  CHECK(json_number_deep(ft.out, "lane_width") * 0.3048 ==
+        Approx(json_number_deep(me.out, "lane_width")).epsilon(1e-14));
 }
 
 TEST_CASE("cli.corner.unsupported_sharp_corner_is_a_result") {

@@ -5,25 +5,16 @@
 
 #include "run.hpp"
 
+using offtrack::test::python;
 using offtrack::test::run;
 using offtrack::test::shell_quote;
 using offtrack::test::slurp;
 using offtrack::test::source_file;
+using offtrack::test::table1;
 using offtrack::test::TempDir;
+using offtrack::test::turn90;
 
-namespace {
-
-const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
-const std::string turn90 = source_file("templates/maneuvers/sayers-fig11-90.toml");
-
-/// Runs a python3 program on `file`; its exit status (0: every assertion held).
-int python(const std::string& program, const std::string& file) {
-  const std::string cmd = "python3 -c " + shell_quote(program) + " " + shell_quote(file);
-  const int status = std::system(cmd.c_str());
-  return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("cli.envelope.sayers_geojson_parses_with_envelope_and_tracks") {
   TempDir tmp;

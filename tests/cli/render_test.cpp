@@ -26,6 +26,7 @@ using offtrack::test::RunResult;
 using offtrack::test::shell_quote;
 using offtrack::test::slurp;
 using offtrack::test::source_file;
+using offtrack::test::table1;
 using offtrack::test::TempDir;
 
 namespace fs = std::filesystem;
@@ -35,7 +36,6 @@ namespace {
 const std::string wb67_template = source_file("templates/aashto/wb-67.toml");
 const std::string wb67_vehicle = source_file("templates/vehicles/wb-67.toml");
 const std::string fig11_template = source_file("templates/sayers/fig11-90.toml");
-const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
 const std::string fig11_maneuver = source_file("templates/maneuvers/sayers-fig11-90.toml");
 
 /// Runs OFFTRACK_BINARY with `args` from the directory `cwd`, with an environment prefix `env`.

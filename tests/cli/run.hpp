@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "test_units.hpp"
+
 namespace offtrack::test {
 
 namespace fs = std::filesystem;
@@ -118,6 +120,18 @@ inline RunResult run(const TempDir& tmp, const std::vector<std::string>& args,
 /// A file of the repository (templates/, tests/data/).
 inline std::string source_file(const std::string& relative) {
   return (fs::path(OFFTRACK_SOURCE_DIR) / relative).string();
+}
+
+/// The shipped files the CLI tests use most: Sayers's Table 1 vehicle and his Fig. 11 90° turn.
+inline const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
+inline const std::string turn90 = source_file("templates/maneuvers/sayers-fig11-90.toml");
+
+/// Runs a python program on `file` with `interpreter`; its exit status (0: every assertion held).
+inline int python(const std::string& program, const std::string& file,
+                  const std::string& interpreter = "python3") {
+  const std::string cmd = interpreter + " -c " + shell_quote(program) + " " + shell_quote(file);
+  const int status = std::system(cmd.c_str());
+  return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace offtrack::test

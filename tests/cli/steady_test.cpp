@@ -8,16 +8,16 @@
 #include "io/vehicle_file.hpp"
 #include "run.hpp"
 
+using offtrack::test::ft;
 using offtrack::test::run;
 using offtrack::test::source_file;
+using offtrack::test::table1;
 using offtrack::test::TempDir;
 
 using json = nlohmann::json;
 
 namespace {
-constexpr double ft = 0.3048;
 const std::string table2 = source_file("templates/vehicles/sayers-table2.toml");
-const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
 }  // namespace
 
 TEST_CASE("cli.steady.json_keys") {

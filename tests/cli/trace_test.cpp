@@ -8,7 +8,9 @@
 
 using offtrack::test::run;
 using offtrack::test::source_file;
+using offtrack::test::table1;
 using offtrack::test::TempDir;
+using offtrack::test::turn90;
 
 using json = nlohmann::json;
 
@@ -20,9 +22,6 @@ std::vector<std::string> lines(const std::string& text) {
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
 }
-
-const std::string table1 = source_file("templates/vehicles/sayers-table1.toml");
-const std::string turn90 = source_file("templates/maneuvers/sayers-fig11-90.toml");
 
 }  // namespace
 

@@ -10,7 +10,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
+const std::string shipped_styles = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
 
 /// The message of the InputError that reading `text` (named "bad.toml") throws.
 std::string error_of(const std::string& text) {
@@ -27,22 +27,22 @@ std::string error_of(const std::string& text) {
 TEST_CASE("compose.style_file.shipped_styles_read_and_cover_every_role") {
   for (const char* name : {"aashto", "report", "draft"}) {
     INFO(name);
-    const Style s = read_style(find_style(name, styles_dir));
+    const Style s = read_style(find_style(name, shipped_styles));
     CHECK(s.name == name);
     CHECK(s.roles.size() == known_roles().size());
     for (const std::string& r : known_roles()) CHECK_NOTHROW(s.role(r));
   }
-  const Style aashto = read_style(find_style("aashto", styles_dir));
+  const Style aashto = read_style(find_style("aashto", shipped_styles));
   CHECK_FALSE(aashto.background);  // transparent, for film
   CHECK(aashto.role("vehicle_outline").stroke == Rgba{0, 0, 0, 255});
   CHECK(aashto.role("envelope_fill").fill);
   CHECK_FALSE(aashto.role("envelope_fill").stroke.visible());
   CHECK(aashto.role("outer_front_wheel_path").dash_mm == std::vector<double>{4.0, 1.5});
   CHECK(aashto.role("title_text").font == FontFace::bold);
-  const Style report = read_style(find_style("report", styles_dir));
+  const Style report = read_style(find_style("report", shipped_styles));
   REQUIRE(report.background);
   CHECK(*report.background == Rgba{255, 255, 255, 255});
-  const Style draft = read_style(find_style("draft", styles_dir));
+  const Style draft = read_style(find_style("draft", shipped_styles));
   CHECK(draft.grid);
   CHECK(draft.role("envelope_fill").hatch);
 }
@@ -98,10 +98,11 @@ TEST_CASE("compose.style_file.widths_and_sizes_must_be_positive_and_finite") {
 }
 
 TEST_CASE("compose.style_file.finder_by_name_and_by_path") {
-  CHECK(find_style("report", styles_dir) == styles_dir + "/report.toml");
-  CHECK(find_style(styles_dir + "/draft.toml", "/nonexistent") == styles_dir + "/draft.toml");
+  CHECK(find_style("report", shipped_styles) == shipped_styles + "/report.toml");
+  CHECK(find_style(shipped_styles + "/draft.toml", "/nonexistent") ==
+        shipped_styles + "/draft.toml");
   try {
-    find_style("ashto", styles_dir);
+    find_style("ashto", shipped_styles);
     FAIL("no error");
   } catch (const offtrack::io::InputError& e) {
     const std::string msg = e.what();
@@ -109,7 +110,7 @@ TEST_CASE("compose.style_file.finder_by_name_and_by_path") {
     CHECK_THAT(msg, Contains("did you mean 'aashto'"));
     CHECK_THAT(msg, Contains("aashto, draft, report"));
   }
-  CHECK_THROWS_WITH(find_style("nowhere/x.toml", styles_dir), Contains("nowhere/x.toml"));
+  CHECK_THROWS_WITH(find_style("nowhere/x.toml", shipped_styles), Contains("nowhere/x.toml"));
 }
 
 TEST_CASE("compose.style_file.colour_parsing") {

@@ -11,13 +11,12 @@
 #include "geom/bicycle_chain.hpp"
 #include "geom/bicycle_pitch.hpp"
 #include "geom/jet.hpp"
+#include "geom/vec.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::geom::bicycle;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
 
 // The height before eq. (2) exactly as printed in Wang 2016.
 double printed_rear_height(const BicycleParams& p, const Coords<double>& x, double phi) {

@@ -8,12 +8,12 @@
 #include "geom/solve.hpp"
 #include "geom/turn_radii.hpp"
 #include "geom/vec.hpp"
+#include "test_units.hpp"
 
 using namespace offtrack::geom;
+using offtrack::test::ft;
 
 namespace {
-
-constexpr double ft = 0.3048;
 
 Unit make_unit(double wheelbase, double track, double width, double front_overhang, double length,
                double hitch = 0.0) {

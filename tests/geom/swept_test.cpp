@@ -20,7 +20,7 @@ namespace {
 
 constexpr double kRound = 0.71e-6;  // integer rounding of one point, metres
 
-Trajectory run(const Vehicle& v, const Path& p) {
+Trajectory solved(const Vehicle& v, const Path& p) {
   SolveOptions o;
   o.tolerance = 1e-9;
   return solve(v, p, o);
@@ -93,7 +93,7 @@ TEST_CASE("geom.swept.body_corners_are_counter_clockwise_from_the_front_left") {
 }
 
 TEST_CASE("geom.swept.tolerance_must_be_finite_and_at_least_10_micrometres") {
-  const Trajectory t = run(single(4.0), Path({}, {make_straight(5.0)}));
+  const Trajectory t = solved(single(4.0), Path({}, {make_straight(5.0)}));
   for (double bad : {0.0, -0.005, 1e-6, std::nan(""), std::numeric_limits<double>::infinity()}) {
     SweptPathOptions o;
     o.tolerance = bad;
@@ -103,7 +103,7 @@ TEST_CASE("geom.swept.tolerance_must_be_finite_and_at_least_10_micrometres") {
 
 TEST_CASE("geom.swept.straight_motion_sweeps_exactly_path_body_length_x_width") {
   const Vehicle v = single(4.0);  // length 6, width 2.5, front overhang 1
-  const Trajectory t = run(v, Path({{1.5, -2.25}, 0.0}, {make_straight(10.0)}));
+  const Trajectory t = solved(v, Path({{1.5, -2.25}, 0.0}, {make_straight(10.0)}));
   const SweptPath sw = sweep(t);
   REQUIRE(sw.envelope.size() == 1);
   const PolygonWithHoles& p = sw.envelope[0];
@@ -117,7 +117,7 @@ TEST_CASE("geom.swept.straight_motion_sweeps_exactly_path_body_length_x_width") 
   CHECK(sw.samples.size() == 11);
 
   // The same at 30 degrees: a rectangle up to rounding.
-  const Trajectory t30 = run(v, Path({{100.0, 200.0}, rad(30)}, {make_straight(10.0)}));
+  const Trajectory t30 = solved(v, Path({{100.0, 200.0}, rad(30)}, {make_straight(10.0)}));
   const SweptPath s30 = sweep(t30);
   REQUIRE(s30.envelope.size() == 1);
   CHECK(s30.envelope[0].holes.empty());
@@ -127,7 +127,7 @@ TEST_CASE("geom.swept.straight_motion_sweeps_exactly_path_body_length_x_width") 
 TEST_CASE("geom.swept.samples_include_every_segment_boundary_and_meet_the_tolerance") {
   const Path path({}, {make_straight(3.0), make_spiral(4.0, INFINITY, 12.0, true),
                        make_arc(12.0, 1.2, true), make_arc(9.0, 0.8, false, true)});
-  const Trajectory t = run(sayers_table1(), path);
+  const Trajectory t = solved(sayers_table1(), path);
   for (double tol : {0.02, 0.005, 0.001}) {
     double achieved = 0;
     const std::vector<double> s = detail::sample_points(t, tol, &achieved);
@@ -150,25 +150,27 @@ TEST_CASE("geom.swept.samples_include_every_segment_boundary_and_meet_the_tolera
 
 TEST_CASE("geom.swept.single_unit_turning_90_degrees_matches_the_raster_oracle_at_5_and_30_mm") {
   const Path path({}, {make_straight(3.0), make_arc(10.0, pi / 2, true), make_straight(3.0)});
-  check_against_oracle("single L=4, R=10 left 90 deg", run(single(4.0), path), 0.005, 0.001, 0.002);
+  check_against_oracle("single L=4, R=10 left 90 deg", solved(single(4.0), path), 0.005, 0.001,
+                       0.002);
   // Well above the oracle's resolution the measured error is seen to scale with the bound.
-  check_against_oracle("single L=4, R=10 left 90 deg", run(single(4.0), path), 0.03, 0.001, 0.002);
+  check_against_oracle("single L=4, R=10 left 90 deg", solved(single(4.0), path), 0.03, 0.001,
+                       0.002);
 }
 
 TEST_CASE("geom.swept.a_cusp_forward_arc_then_reversing_matches_the_raster_oracle") {
   const Path path(
       {}, {make_arc(8.0, 1.0, true), make_arc(7.0, 1.2, false, true), make_straight(2.0, true)});
-  check_against_oracle("single L=4, forward left arc, reverse right arc", run(single(4.0), path),
+  check_against_oracle("single L=4, forward left arc, reverse right arc", solved(single(4.0), path),
                        0.005, 0.001, 0.002);
 }
 
 TEST_CASE("geom.swept.sayers_table_1_in_a_41_ft_180_degree_turn_matches_the_raster_oracle") {
   check_against_oracle("Sayers Table 1, 41 ft right 180 deg, 10 ft approach",
-                       run(sayers_table1(), sayers_180(10.0)), 0.02, 0.004, 0.004);
+                       solved(sayers_table1(), sayers_180(10.0)), 0.02, 0.004, 0.004);
 }
 
 TEST_CASE("geom.swept.the_union_does_not_depend_on_the_order_of_the_pieces") {
-  const Trajectory t = run(sayers_table1(), sayers_180(20.0));
+  const Trajectory t = solved(sayers_table1(), sayers_180(20.0));
   const std::vector<double> s = detail::sample_points(t, 0.005);
   std::vector<VehicleState> states(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) t.at(s[k], states[k]);
@@ -195,7 +197,7 @@ TEST_CASE("geom.swept.the_union_does_not_depend_on_the_order_of_the_pieces") {
 }
 
 TEST_CASE("geom.swept.the_envelope_contains_every_body_pose_and_the_largest_rectangle_s_area") {
-  const Trajectory t = run(sayers_table1(), sayers_180(20.0));
+  const Trajectory t = solved(sayers_table1(), sayers_180(20.0));
   const SweptPath sw = sweep(t);
   const EnvelopeIndex idx(sw.envelope, 0.05);
   std::mt19937 rng(7);
@@ -244,7 +246,7 @@ TEST_CASE("geom.swept.the_envelope_contains_every_body_pose_and_the_largest_rect
 }
 
 TEST_CASE("geom.swept.a_long_steady_circle_sweeps_an_annulus_one_polygon_one_hole") {
-  const Trajectory t = run(single(4.0), Path({}, {make_arc(10.0, 6 * pi, true)}));
+  const Trajectory t = solved(single(4.0), Path({}, {make_arc(10.0, 6 * pi, true)}));
   const SweptPath sw = sweep(t);
   REQUIRE(sw.envelope.size() == 1);
   CHECK(sw.envelope[0].holes.size() == 1);
@@ -257,7 +259,7 @@ TEST_CASE("geom.swept.a_long_steady_circle_sweeps_an_annulus_one_polygon_one_hol
 TEST_CASE("geom.swept.tracks_names_the_standard_set_and_positions") {
   Vehicle v = sayers_table1();
   v.units[1].axles = {11.0, 12.2, 13.4};
-  const Trajectory t = run(v, sayers_180(20.0));
+  const Trajectory t = solved(v, sayers_180(20.0));
   const SweptPath sw = sweep(t);
   // lead + unit 1 (2 axles x 2 wheels, 4 corners, hitch) + unit 2 (3 axles x 2, 4 corners)
   REQUIRE(sw.tracks.size() == 1 + (4 + 4 + 1) + (6 + 4));

@@ -2,10 +2,9 @@
 #pragma once
 
 #include "geom/vehicle.hpp"
+#include "test_units.hpp"
 
 namespace offtrack::test {
-
-inline constexpr double ft = 0.3048;
 
 inline geom::Unit simple_unit(const char* name, double L, double hitch = 0.0) {
   geom::Unit u;

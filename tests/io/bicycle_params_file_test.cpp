@@ -11,7 +11,7 @@ using offtrack::io::read_bicycle_params_string;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string params_error(const std::string& text) {
   try {
     read_bicycle_params_string(text, "b.toml");
   } catch (const InputError& e) {
@@ -53,21 +53,21 @@ TEST_CASE("io.bicycle_params_file.reads_every_key") {
 }
 
 TEST_CASE("io.bicycle_params_file.bad_values_name_file_line_column_and_key") {
-  CHECK_THAT(error_of("wheelbase = 0\n"),
+  CHECK_THAT(params_error("wheelbase = 0\n"),
              Catch::Contains("b.toml:1:13") && Catch::Contains("wheelbase"));
-  CHECK_THAT(error_of("\nrear_wheel_radius = -0.3\n"),
+  CHECK_THAT(params_error("\nrear_wheel_radius = -0.3\n"),
              Catch::Contains("b.toml:2:") && Catch::Contains("rear_wheel_radius"));
-  CHECK_THAT(error_of("front_crown_radius = 0.35\n"),
+  CHECK_THAT(params_error("front_crown_radius = 0.35\n"),
              Catch::Contains("front_crown_radius") && Catch::Contains("smaller than"));
-  CHECK_THAT(error_of("rear_crown_radius = -0.01\n"), Catch::Contains("rear_crown_radius"));
-  CHECK_THAT(error_of("caster_deg = 90\n"),
+  CHECK_THAT(params_error("rear_crown_radius = -0.01\n"), Catch::Contains("rear_crown_radius"));
+  CHECK_THAT(params_error("caster_deg = 90\n"),
              Catch::Contains("caster_deg") && Catch::Contains("(-90, 90)"));
-  CHECK_THAT(error_of("trail = nan\n"), Catch::Contains("trail"));
-  CHECK_THAT(error_of("front_wheel_radius = 0.01\n"), Catch::Contains("front_wheel_radius"));
-  CHECK_THAT(error_of("wheelbase = 'long'\n"), Catch::Contains("wheelbase"));
+  CHECK_THAT(params_error("trail = nan\n"), Catch::Contains("trail"));
+  CHECK_THAT(params_error("front_wheel_radius = 0.01\n"), Catch::Contains("front_wheel_radius"));
+  CHECK_THAT(params_error("wheelbase = 'long'\n"), Catch::Contains("wheelbase"));
 }
 
 TEST_CASE("io.bicycle_params_file.unknown_key_suggests_the_right_one") {
-  CHECK_THAT(error_of("wheel_base = 1.0\n"),
+  CHECK_THAT(params_error("wheel_base = 1.0\n"),
              Catch::Contains("wheel_base") && Catch::Contains("wheelbase"));
 }

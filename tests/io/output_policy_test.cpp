@@ -33,7 +33,7 @@ struct Dir {
   }
 };
 
-std::string slurp(const std::string& p) {
+std::string read_all(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
@@ -55,7 +55,7 @@ TEST_CASE("io.output_policy.temporary_only_when_writing_starts") {
   o.stream() << "x\n";
   CHECK(d.entries() == 1);
   o.commit();
-  CHECK(slurp(d / "out.csv") == "x\n");
+  CHECK(read_all(d / "out.csv") == "x\n");
   CHECK(d.entries() == 1);
 }
 
@@ -75,7 +75,7 @@ TEST_CASE("io.output_policy.keeps_the_mode_of_an_existing_file") {
   AtomicOutput o(out, {});
   o.write("new\n");
   o.commit();
-  CHECK(slurp(out) == "new\n");
+  CHECK(read_all(out) == "new\n");
   CHECK(mode_of(out) == 0600);
 }
 
@@ -85,7 +85,7 @@ TEST_CASE("io.output_policy.refuses_a_file_with_hard_links") {
   std::ofstream(out) << "old\n";
   fs::create_hard_link(out, d / "b.csv");
   CHECK_THROWS_WITH(AtomicOutput(out, {}), Catch::Contains("has 2 hard links"));
-  CHECK(slurp(d / "b.csv") == "old\n");
+  CHECK(read_all(d / "b.csv") == "old\n");
 }
 
 TEST_CASE("io.output_policy.replaces_the_target_of_a_symlink") {
@@ -101,7 +101,7 @@ TEST_CASE("io.output_policy.replaces_the_target_of_a_symlink") {
     o.commit();
   }
   CHECK(fs::is_symlink(d / "link.csv"));  // the link stays a link
-  CHECK(slurp(target) == "new\n");
+  CHECK(read_all(target) == "new\n");
   CHECK(mode_of(target) == 0640);
   CHECK(d.entries() == 2);                                                // real/ and link.csv
   CHECK(std::distance(fs::directory_iterator(d.dir / "real"), {}) == 1);  // no temporary
@@ -114,7 +114,7 @@ TEST_CASE("io.output_policy.dangling_symlink_creates_its_target") {
   o.write("x\n");
   o.commit();
   CHECK(fs::is_symlink(d / "link.csv"));
-  CHECK(slurp(d / "new.csv") == "x\n");
+  CHECK(read_all(d / "new.csv") == "x\n");
 }
 
 TEST_CASE("io.output_policy.fifo_is_written_straight_through") {
@@ -122,7 +122,7 @@ TEST_CASE("io.output_policy.fifo_is_written_straight_through") {
   const std::string fifo = d / "pipe";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   std::string got;
-  std::thread reader([&] { got = slurp(fifo); });
+  std::thread reader([&] { got = read_all(fifo); });
   {
     AtomicOutput o(fifo, {});
     CHECK(o.is_direct());

@@ -12,7 +12,7 @@ namespace {
 
 const std::string head = "units = 'ft'\nstart = { x = 1, y = 2, heading_deg = 90 }\n";
 
-std::string error_of(const std::string& text) {
+std::string path_error(const std::string& text) {
   try {
     read_path_string(text, "p.toml");
   } catch (const InputError& e) {
@@ -63,57 +63,61 @@ TEST_CASE("io.path_file.unit_headings") {
 }
 
 TEST_CASE("io.path_file.needs_a_segment") {
-  CHECK(error_of(head) == "p.toml:1:1: key 'segment': a path needs at least one [[segment]]");
+  CHECK(path_error(head) == "p.toml:1:1: key 'segment': a path needs at least one [[segment]]");
 }
 
 TEST_CASE("io.path_file.one_kind_per_segment") {
-  CHECK_THAT(error_of(head + "[[segment]]\nstraight = 1\narc = { radius = 3, angle_deg = 10, turn "
-                             "= 'left' }\n"),
-             Catch::Contains("p.toml:5:7: key 'segment[1].arc': a segment holds exactly one"));
-  CHECK_THAT(error_of(head + "[[segment]]\nreverse = true\n"),
+  CHECK_THAT(
+      path_error(head + "[[segment]]\nstraight = 1\narc = { radius = 3, angle_deg = 10, turn "
+                        "= 'left' }\n"),
+      Catch::Contains("p.toml:5:7: key 'segment[1].arc': a segment holds exactly one"));
+  CHECK_THAT(path_error(head + "[[segment]]\nreverse = true\n"),
              Catch::Contains("p.toml:3:1: key 'segment[1]': a segment needs one of straight, arc, "
                              "spiral"));
 }
 
 TEST_CASE("io.path_file.reverse_on_an_unknown_kind") {
-  CHECK(error_of(head + "[[segment]]\nstraight = 1\n[[segment]]\nspirl = 3\nreverse = true\n") ==
+  CHECK(path_error(head + "[[segment]]\nstraight = 1\n[[segment]]\nspirl = 3\nreverse = true\n") ==
         "p.toml:6:1: unknown key 'segment[2].spirl' (did you mean 'spiral'?)");
-  CHECK_THAT(error_of(head + "[[segment]]\ncurve = 3\nreverse = true\n"),
+  CHECK_THAT(path_error(head + "[[segment]]\ncurve = 3\nreverse = true\n"),
              Catch::Contains("p.toml:4:1: unknown key 'segment[1].curve'"));
 }
 
 TEST_CASE("io.path_file.lengths_and_radii_must_be_positive") {
-  CHECK(error_of(head + "[[segment]]\nstraight = 0\n") ==
+  CHECK(path_error(head + "[[segment]]\nstraight = 0\n") ==
         "p.toml:4:12: key 'segment[1].straight': must be a length of 1 mm to 100 km (got 0 ft = 0 "
         "m)");
   CHECK_THAT(
-      error_of(head + "[[segment]]\narc = { radius = -41, angle_deg = 90, turn = 'left' }\n"),
+      path_error(head + "[[segment]]\narc = { radius = -41, angle_deg = 90, turn = 'left' }\n"),
       Catch::Contains("p.toml:4:18: key 'segment[1].arc.radius': must be a length of 1 mm"));
-  CHECK_THAT(error_of(head + "[[segment]]\nspiral = { length = 5, radius_from = 0, radius_to = 3, "
-                             "turn = 'left' }\n"),
-             Catch::Contains("key 'segment[1].spiral.radius_from': must be a length of 1 mm to 100 "
-                             "km (got 0 ft = 0 m) or inf"));
   CHECK_THAT(
-      error_of(head + "[[segment]]\nspiral = { length = 5, radius_from = inf, radius_to = "
-                      "inf, turn = 'left' }\n"),
+      path_error(head + "[[segment]]\nspiral = { length = 5, radius_from = 0, radius_to = 3, "
+                        "turn = 'left' }\n"),
+      Catch::Contains("key 'segment[1].spiral.radius_from': must be a length of 1 mm to 100 "
+                      "km (got 0 ft = 0 m) or inf"));
+  CHECK_THAT(
+      path_error(head + "[[segment]]\nspiral = { length = 5, radius_from = inf, radius_to = "
+                        "inf, turn = 'left' }\n"),
       Catch::Contains("key 'segment[1].spiral.radius_to': radius_from and radius_to are both inf"));
-  CHECK_THAT(error_of(head + "[[segment]]\nspiral = { length = 5, radius_from = 3, radius_to = 3, "
-                             "turn = 'left' }\n"),
-             Catch::Contains("radius_from and radius_to are equal"));
+  CHECK_THAT(
+      path_error(head + "[[segment]]\nspiral = { length = 5, radius_from = 3, radius_to = 3, "
+                        "turn = 'left' }\n"),
+      Catch::Contains("radius_from and radius_to are equal"));
 }
 
 TEST_CASE("io.path_file.angle_ranges") {
-  CHECK_THAT(error_of(head + "[[segment]]\narc = { radius = 41, angle_deg = 0, turn = 'left' }\n"),
-             Catch::Contains("p.toml:4:34: key 'segment[1].arc.angle_deg': must be an angle in "
-                             "degrees with 0 < x <= 3600 (got 0)"));
   CHECK_THAT(
-      error_of(head + "[[segment]]\narc = { radius = 41, angle_deg = 3601, turn = 'left' }\n"),
+      path_error(head + "[[segment]]\narc = { radius = 41, angle_deg = 0, turn = 'left' }\n"),
+      Catch::Contains("p.toml:4:34: key 'segment[1].arc.angle_deg': must be an angle in "
+                      "degrees with 0 < x <= 3600 (got 0)"));
+  CHECK_THAT(
+      path_error(head + "[[segment]]\narc = { radius = 41, angle_deg = 3601, turn = 'left' }\n"),
       Catch::Contains("(got 3601)"));
-  CHECK_THAT(error_of("units = 'm'\nstart = { x = 0, y = 0, heading_deg = inf }\n"
-                      "[[segment]]\nstraight = 1\n"),
+  CHECK_THAT(path_error("units = 'm'\nstart = { x = 0, y = 0, heading_deg = inf }\n"
+                        "[[segment]]\nstraight = 1\n"),
              Catch::Contains("p.toml:2:39: key 'start.heading_deg': must be a finite"));
   CHECK_THAT(
-      error_of(head + "[[segment]]\narc = { radius = 41, angle_deg = 10, turn = 'rihgt' }\n"),
+      path_error(head + "[[segment]]\narc = { radius = 41, angle_deg = 10, turn = 'rihgt' }\n"),
       Catch::Contains("key 'segment[1].arc.turn': must be one of \"left\", \"right\" (got "
                       "\"rihgt\") (did you mean \"right\"?)"));
 }
@@ -121,16 +125,16 @@ TEST_CASE("io.path_file.angle_ranges") {
 TEST_CASE("io.path_file.total_length_must_be_finite") {
   // Every segment is positive, so a zero-length path cannot be written; the nearest thing is a
   // total that overflows.
-  CHECK_THAT(error_of("units = 'm'\nstart = { x = 0, y = 0, heading_deg = 0 }\n"
-                      "[[segment]]\nstraight = 1.7e308\n[[segment]]\nstraight = 1.7e308\n"),
+  CHECK_THAT(path_error("units = 'm'\nstart = { x = 0, y = 0, heading_deg = 0 }\n"
+                        "[[segment]]\nstraight = 1.7e308\n[[segment]]\nstraight = 1.7e308\n"),
              Catch::Contains("p.toml:4:12: key 'segment[1].straight': must be a length of 1 mm"));
 }
 
 TEST_CASE("io.path_file.missing_and_wrong_type") {
-  CHECK_THAT(error_of("units = 'm'\nstart = { x = 0, y = 0 }\n[[segment]]\nstraight = 1\n"),
+  CHECK_THAT(path_error("units = 'm'\nstart = { x = 0, y = 0 }\n[[segment]]\nstraight = 1\n"),
              Catch::Contains("p.toml:2:9: key 'start.heading_deg': missing required key"));
-  CHECK_THAT(error_of(head + "[[segment]]\narc = 3\n"),
+  CHECK_THAT(path_error(head + "[[segment]]\narc = 3\n"),
              Catch::Contains("key 'segment[1].arc': expected a table, got an integer"));
-  CHECK_THAT(error_of(head + "[[segment]]\nstraight = 1\nreverse = 'yes'\n"),
+  CHECK_THAT(path_error(head + "[[segment]]\nstraight = 1\nreverse = 'yes'\n"),
              Catch::Contains("key 'segment[1].reverse': expected a boolean"));
 }

@@ -18,7 +18,7 @@ const std::string trailer =
     "[[unit]]\nname = 'trailer'\nwheelbase = 40.0\nwidth = 8.5\nfront_overhang = 6.4\n"
     "length = 48.0\ntrack = 8.5\n";
 
-std::string error_of(const std::string& text) {
+std::string vehicle_error(const std::string& text) {
   try {
     read_vehicle_string(text, "v.toml");
   } catch (const InputError& e) {
@@ -70,61 +70,63 @@ TEST_CASE("io.vehicle_file.unit_name_defaults") {
 }
 
 TEST_CASE("io.vehicle_file.non_positive_or_non_finite_dimensions") {
-  CHECK_THAT(error_of(header + with(tractor, "wheelbase = 17.5", "wheelbase = -3")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "wheelbase = 17.5", "wheelbase = -3")),
              Catch::StartsWith("v.toml:6:13: key 'unit[1].wheelbase': must be a length of 0.1 m "
                                "to 100 m (got -3 ft = -0.914"));
-  CHECK_THAT(error_of(header + with(tractor, "width = 8.0", "width = 0")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "width = 8.0", "width = 0")),
              Catch::Contains("v.toml:8:9: key 'unit[1].width': must be a length of 0.1 m"));
-  CHECK_THAT(error_of(header + with(tractor, "length = 24.0", "length = nan")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "length = 24.0", "length = nan")),
              Catch::Contains("key 'unit[1].length'"));
-  CHECK_THAT(error_of(header + with(tractor, "track = 8.0", "track = inf")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "track = 8.0", "track = inf")),
              Catch::Contains("key 'unit[1].track'"));
-  CHECK_THAT(error_of(header + with(tractor, "hitch = 2.1", "hitch = -inf")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "hitch = 2.1", "hitch = -inf")),
              Catch::Contains("key 'unit[1].hitch': must be a finite length"));
-  CHECK_THAT(error_of(header + tractor + with(trailer, "wheelbase = 40.0", "wheelbase = 0.0")),
+  CHECK_THAT(vehicle_error(header + tractor + with(trailer, "wheelbase = 40.0", "wheelbase = 0.0")),
              Catch::Contains("v.toml:14:13: key 'unit[2].wheelbase'"));
 }
 
 TEST_CASE("io.vehicle_file.angle_ranges") {
   CHECK_THAT(
-      error_of(header + with(tractor, "track = 8.0", "track = 8.0\nmax_steer_deg = 90") + trailer),
+      vehicle_error(header + with(tractor, "track = 8.0", "track = 8.0\nmax_steer_deg = 90") +
+                    trailer),
       Catch::Contains("v.toml:12:17: key 'unit[1].max_steer_deg': must be an angle"));
-  CHECK_THAT(
-      error_of(header + tractor + with(trailer, "track = 8.5", "track = 8.5\nmax_steer_deg = 30")),
-      Catch::Contains("key 'unit[2].max_steer_deg': allowed only on the first"));
-  CHECK_THAT(error_of(header + tractor +
-                      with(trailer, "track = 8.5", "track = 8.5\nmax_articulation_deg = 90")),
+  CHECK_THAT(vehicle_error(header + tractor +
+                           with(trailer, "track = 8.5", "track = 8.5\nmax_steer_deg = 30")),
+             Catch::Contains("key 'unit[2].max_steer_deg': allowed only on the first"));
+  CHECK_THAT(vehicle_error(header + tractor +
+                           with(trailer, "track = 8.5", "track = 8.5\nmax_articulation_deg = 90")),
              Catch::Contains("key 'unit[2].max_articulation_deg': not allowed on the last unit"));
   CHECK_THAT(
-      error_of(header + with(tractor, "track = 8.0", "track = 8.0\nmax_articulation_deg = 181") +
-               trailer),
+      vehicle_error(header +
+                    with(tractor, "track = 8.0", "track = 8.0\nmax_articulation_deg = 181") +
+                    trailer),
       Catch::Contains("key 'unit[1].max_articulation_deg': must be an angle in degrees with 0 < x "
                       "<= 180 (got 181)"));
-  CHECK_THAT(error_of(header + with(tractor, "track = 8.0", "track = 8.0\naxles = [0, -1]")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "track = 8.0", "track = 8.0\naxles = [0, -1]")),
              Catch::Contains("key 'unit[1].axles[2]': must be a length of 0 m to 200 m"));
 }
 
 TEST_CASE("io.vehicle_file.unknown_key_beats_missing_key") {
-  CHECK(error_of(header + with(tractor, "wheelbase", "wheelbse")) ==
+  CHECK(vehicle_error(header + with(tractor, "wheelbase", "wheelbse")) ==
         "v.toml:6:1: unknown key 'unit[1].wheelbse' (did you mean 'wheelbase'?)");
-  CHECK_THAT(error_of(header + "colour = 'red'\n" + tractor),
+  CHECK_THAT(vehicle_error(header + "colour = 'red'\n" + tractor),
              Catch::Contains("v.toml:4:1: unknown key 'colour'"));
 }
 
 TEST_CASE("io.vehicle_file.missing_keys") {
-  CHECK_THAT(error_of(header + with(tractor, "track = 8.0\n", "")),
+  CHECK_THAT(vehicle_error(header + with(tractor, "track = 8.0\n", "")),
              Catch::Contains("v.toml:4:1: key 'unit[1].track': missing required key"));
-  CHECK_THAT(error_of(header),
+  CHECK_THAT(vehicle_error(header),
              Catch::Contains("key 'unit': a vehicle needs at least one [[unit]]"));
-  CHECK_THAT(error_of("units = 'ft'\nsource = 'x'\n" + tractor),
+  CHECK_THAT(vehicle_error("units = 'ft'\nsource = 'x'\n" + tractor),
              Catch::Contains("v.toml:1:1: key 'name': missing required key"));
-  CHECK_THAT(error_of(with(header, "'ft'", "'feet'") + tractor),
+  CHECK_THAT(vehicle_error(with(header, "'ft'", "'feet'") + tractor),
              Catch::Contains("v.toml:2:9: key 'units': must be one of \"m\", \"ft\""));
 }
 
 TEST_CASE("io.vehicle_file.wrong_types") {
-  CHECK(error_of(header + with(tractor, "wheelbase = 17.5", "wheelbase = '17.5'")) ==
+  CHECK(vehicle_error(header + with(tractor, "wheelbase = 17.5", "wheelbase = '17.5'")) ==
         "v.toml:6:13: key 'unit[1].wheelbase': expected a number, got a string");
-  CHECK_THAT(error_of(header + "[unit]\nwheelbase = 1\n"),
+  CHECK_THAT(vehicle_error(header + "[unit]\nwheelbase = 1\n"),
              Catch::Contains("key 'unit': expected an array of tables ([[unit]]), got a table"));
 }

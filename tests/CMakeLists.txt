@@ -43,7 +43,7 @@ offtrack_add_test_suite(geom
   SOURCES bicycle_chain_test.cpp bicycle_constraints_test.cpp bicycle_pitch_test.cpp
           bicycle_quartic_test.cpp clearance_test.cpp convex_overlap_test.cpp corner_test.cpp
           curvature_test.cpp plan_path_test.cpp rear_guide_test.cpp
-          design_turn_test.cpp euler_savary_test.cpp events_test.cpp extreme_test.cpp jet_test.cpp metrics_test.cpp
+          design_turn_test.cpp euler_savary_test.cpp euler_savary_point_test.cpp events_test.cpp extreme_test.cpp jet_test.cpp metrics_test.cpp
           path_test.cpp steady_test.cpp swept_test.cpp tractrix_test.cpp translation_test.cpp
           unit_bresse_test.cpp work_test.cpp
   LIBS offtrack::geom fmt::fmt)
@@ -63,7 +63,7 @@ offtrack_add_test_suite(render
   SOURCES dxf_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp scale_test.cpp
   LIBS offtrack::render offtrack::compose fmt::fmt)
 offtrack_add_test_suite(compose
-  SOURCES figures_test.cpp figures_wang_test.cpp style_file_test.cpp
+  SOURCES figures_test.cpp figures_sayers_test.cpp figures_wang_test.cpp style_file_test.cpp
   LIBS offtrack::compose fmt::fmt)
 
 # The bad-input table (tests/bad/cases.txt): one test bad.NAME per line.

@@ -5,6 +5,8 @@ set(OFFTRACK_COMPOSE_SOURCES
     figures.cpp
     figures_alexander_maddocks.cpp
     figures_figliolini.cpp
+    figures_figliolini_sketches.cpp
+    figures_sayers.cpp
     figures_simulated.cpp
     figures_wang.cpp
     sheet.cpp

@@ -13,8 +13,8 @@ namespace {
 
 std::vector<FigureDef> catalogue() {
   std::vector<FigureDef> all;
-  for (auto part :
-       {figliolini_figures, alexander_maddocks_figures, simulated_figures, wang_figures})
+  for (auto part : {figliolini_figures, figliolini_sketch_figures, sayers_figures,
+                    alexander_maddocks_figures, simulated_figures, wang_figures})
     for (FigureDef& f : part()) all.push_back(std::move(f));
   return all;
 }

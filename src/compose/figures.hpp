@@ -60,8 +60,10 @@ render::Figure make_figure(const FigureDef& def, const FigureParams& overrides,
 
 // The parts of the catalogue, one per source (figures_*.cpp).
 std::vector<FigureDef> figliolini_figures();
+std::vector<FigureDef> figliolini_sketch_figures();  ///< Figliolini 2023 Figs. 1, 2, 5-8
 std::vector<FigureDef> alexander_maddocks_figures();
 std::vector<FigureDef> simulated_figures();
-std::vector<FigureDef> wang_figures();  ///< Wang 2016, the toroidal-wheel bicycle
+std::vector<FigureDef> wang_figures();    ///< Wang 2016, the toroidal-wheel bicycle
+std::vector<FigureDef> sayers_figures();  ///< Sayers 1986 Figs. 2-4, 11, 13 (figures_sayers.hpp)
 
 }  // namespace offtrack::compose

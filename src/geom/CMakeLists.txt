@@ -13,6 +13,7 @@ set(OFFTRACK_GEOM_SOURCES
     design_turn.cpp
     envelope.cpp
     euler_savary.cpp
+    euler_savary_point.cpp
     event_wording.cpp
     events.cpp
     exact_tractrix.cpp

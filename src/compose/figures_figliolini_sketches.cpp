@@ -44,15 +44,16 @@ struct SketchView {
   void apply(Plot& plot) const { plot.view(box.min.x(), box.max.x(), box.min.y(), box.max.y()); }
 };
 
-// A long line through p along d (clipped by the plot).
-void sketch_line(Plot& plot, const Vec2& p, const Vec2& d, const std::string& role,
-                 const std::string& legend = {}) {
+// A line through p along d across the whole view, sampled finely (each drawn piece short, so the
+// plot's clipping keeps it): the moving centrode, the pole tangent and normal.
+void sketch_line(Plot& plot, const SketchView& view, const Vec2& p, const Vec2& d,
+                 const std::string& role, const std::string& legend = {}) {
   const Vec2 u = d.normalized();
-  plot.curve({p - 1e3 * u, p + 1e3 * u}, role, legend);
+  const double reach = 2 * (view.box.max - view.box.min).norm() + (p - view.box.centre()).norm();
+  plot.curve(sample([&](double t) { return Vec2(p + t * u); }, -reach, reach, 400), role, legend);
 }
 
 // ---- Fig. 1: the linear tractrix
-// -----------------------------------------------------------------
 
 void check_sketch_linear(const FigureParams& p) {
   need_positive(p, "a");
@@ -73,27 +74,26 @@ Figure figliolini_fig1(const FigureParams& p) {
                                 a, s),
                     "Figliolini 2023 Fig. 1", 3));
   SketchView v;
-  v.take({0, 0}, 0.25 * a);
-  v.take({2.6 * a, 2.4 * a}, 0);
+  v.take({-0.3 * a, -0.9 * a}, 0);
+  v.take({3.0 * a, 2.4 * a}, 0);
   v.take(r.instant_center, 0.25 * a);
-  v.take({-0.3 * a, 0}, 0);
   v.apply(plot);
-  const double s_max = 4 * a;
-  plot.curve({{0, -a}, {0, 10 * a}}, path_role, "guide line (path of $A$)");
-  plot.curve(sample([&](double t) { return to_vec(tx::linear_B(a, t)); }, 0, s_max), tractrix_role,
-             "tractrix $T$");
-  plot.curve(sample([&](double t) { return to_vec(tx::catenary(a, t)); }, 0, s_max), centrode_role,
-             "fixed centrode $λ$");
-  plot.curve(sample([&](double t) { return tx::linear_second_evolute(a, t); }, 0, s_max),
+  const double s_max = 4 * a;  // both branches: s < 0 is the mirror image below the cusp
+  plot.curve({{0, -10 * a}, {0, 10 * a}}, path_role, "guide line (path of $A$)");
+  plot.curve(sample([&](double t) { return to_vec(tx::linear_B(a, t)); }, -s_max, s_max),
+             tractrix_role, "tractrix $T$");
+  plot.curve(sample([&](double t) { return to_vec(tx::catenary(a, t)); }, -s_max, s_max),
+             centrode_role, "fixed centrode $λ$");
+  plot.curve(sample([&](double t) { return tx::linear_second_evolute(a, t); }, -s_max, s_max),
              evolute_role, "evolute $e$ of $λ$");
-  sketch_line(plot, r.B, r.instant_center - r.B, moving_role, "moving centrode $l$");
+  sketch_line(plot, v, r.B, r.instant_center - r.B, moving_role, "moving centrode $l$");
   plot.segment({0, 0}, {a, 0}, "plot_guide");
   plot.segment(r.A, r.B, bar_role);
   plot.segment(r.B, r.instant_center, circle_role);
   // Curves lettered on the curves.
   plot.label(to_vec(tx::linear_B(a, 2.2 * a)), "$T$", LabelAt::e);
   plot.label(to_vec(tx::catenary(a, 1.3 * a)), "$λ$", LabelAt::e);
-  plot.label(tx::linear_second_evolute(a, 0.55 * a), "$e$", LabelAt::e);
+  plot.label(tx::linear_second_evolute(a, -0.9 * a), "$e$", LabelAt::e);
   plot.label(r.B + 0.45 * (r.instant_center - r.B), "$ρ_T$", LabelAt::n);
   plot.label(0.5 * (r.A + r.B), "$a$", LabelAt::ne);
   plot.label(r.B - 0.25 * (r.instant_center - r.B), "$l$", LabelAt::s);
@@ -106,14 +106,13 @@ Figure figliolini_fig1(const FigureParams& p) {
 }
 
 // ---- Fig. 2: the Euler–Savary construction
-// -------------------------------------------------------
 
 Figure figliolini_fig2(const FigureParams& p) {
   check_sketch_linear(p);
-  const double a = get(p, "a"), s = get(p, "s"), xm = get(p, "x_P");
-  if (!(xm >= -1 && xm <= 2)) bad(fmt::format("x_P must be in [-1, 2] (got {})", xm));
+  const double a = get(p, "a"), s = get(p, "s"), xm = get(p, "x_P"), ym = get(p, "y_P");
+  if (!(std::abs(xm) <= 2 && std::abs(ym) <= 2)) bad("x_P and y_P must be within [-2, 2]");
   const auto r = geom::linear_drawbar(a, s);
-  const Vec2 P = geom::drawbar_point(r, xm * a, 0);
+  const Vec2 P = geom::drawbar_point(r, xm * a, ym * a);
   const geom::EulerSavaryPoint es = geom::euler_savary_point(r, P);
   const double D = r.inflection_diameter;
   Plot plot(
@@ -122,9 +121,10 @@ Figure figliolini_fig2(const FigureParams& p) {
                           "($a$ = {} m, $s$ = {} m): inflection circle ℐ through $A$ and the "
                           "inflection pole $W$, return circle ℛ through the cuspidal pole "
                           "$R ≡ Ω_λ$, both of diameter $Δ = |ρ_λ|$ = {:.3f} m, tangent to the "
-                          "centrodes at $I$; the point $P$ of $AB$ at {} $a$ from $B$, its "
-                          "inflection point $P′$ and centre of curvature $Ω_P$",
-                          a, s, D, xm),
+                          "centrodes at $I$; a body point $P$ at ({}$a$, {}$a$) in the "
+                          "drawbar's frame (origin $B$, $x$ along $BA$) with, on line $IP$, its "
+                          "inflection point $P′$ and its centre of curvature $Ω_P$ by eq. (35)",
+                          a, s, D, xm, ym),
               "Figliolini 2023 Fig. 2", 3));
   SketchView v;
   v.take(r.inflection_center, 0.5 * D + 0.1 * a);
@@ -136,14 +136,14 @@ Figure figliolini_fig2(const FigureParams& p) {
   const Vec2 u = r.pole_velocity.normalized();
   plot.curve(sample([&](double t) { return to_vec(tx::catenary(a, t)); }, -4 * a, 4 * a),
              centrode_role, "fixed centrode $λ$");
-  sketch_line(plot, r.instant_center, u, moving_role, "pole tangent ≡ moving centrode $l$");
-  sketch_line(plot, r.instant_center, r.inflection_pole - r.instant_center, "plot_guide",
-              "pole normal, line $IP$");
-  sketch_line(plot, r.instant_center, P - r.instant_center, "plot_guide");
+  sketch_line(plot, v, r.instant_center, u, moving_role, "pole tangent ≡ $l$");
+  sketch_line(plot, v, r.instant_center, r.inflection_pole - r.instant_center, "plot_guide",
+              "pole normal; line $IP$");
+  sketch_line(plot, v, r.instant_center, P - r.instant_center, "plot_guide");
+  plot.segment(P, r.B, "plot_guide");
   plot.circle(r.inflection_center, 0.5 * D, circle_role, "circles ℐ, ℛ");
   plot.circle(r.return_center, 0.5 * r.return_diameter, circle_role);
   plot.segment(r.A, r.B, bar_role);
-  const Vec2 J(-u.y(), u.x());
   plot.label(r.inflection_center +
                  0.5 * D *
                      (std::cos(1.0) * (r.inflection_pole - r.instant_center).normalized() +
@@ -156,7 +156,6 @@ Figure figliolini_fig2(const FigureParams& p) {
       "ℛ", LabelAt::sw);
   plot.label(0.5 * (r.instant_center + r.inflection_pole), "$Δ$", LabelAt::e);
   plot.label(0.5 * (r.instant_center + r.cuspidal_pole), "$Δ$", LabelAt::e);
-  (void)J;
   plot.point(r.instant_center, "$I$", LabelAt::se);
   plot.point(r.inflection_pole, "$W$", LabelAt::ne);
   plot.point(r.cuspidal_pole, "$R ≡ Ω_λ$", LabelAt::e);
@@ -169,7 +168,6 @@ Figure figliolini_fig2(const FigureParams& p) {
 }
 
 // ---- Figs. 5-8: the circular tractrices
-// ----------------------------------------------------------
 
 struct SketchCircularSpec {
   tx::Branch branch;
@@ -194,28 +192,28 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
                                 spec.caption, a, rA, c.b(), phi_deg, geom::deg(gamma)),
                     spec.title, 3));
   SketchView v;
-  v.take({0, 0}, 1.08 * rA);
-  v.take(to_vec(c.B(0.0)), 0.1 * rA);
-  v.take(r.instant_center, 0.12 * rA);
+  // The sketch's view: O, A_0, B_0 and the configuration (the circles of A and b cut by it).
+  for (const Vec2& q : {Vec2(0, 0), to_vec(c.A(0.0)), to_vec(c.B(0.0)), r.A, r.B, r.instant_center})
+    v.take(q, 0.15 * rA);
   if (spec.circles) {
     v.take(r.inflection_center, 0.5 * r.inflection_diameter + 0.05 * rA);
     v.take(r.return_center, 0.5 * r.return_diameter + 0.05 * rA);
   }
   v.apply(plot);
-  const double phi_max = 2 * pi;
+  const double phi_max = std::max(pi, phi + pi / 2);  // T, lambda drawn for 0..phi_max
   plot.circle({0, 0}, rA, path_role, "path of $A$ (circle $r_A$)");
   plot.circle({0, 0}, c.b(), "plot_guide", "asymptote $|OB| = b$");
   plot.curve(sample([&](double t) { return to_vec(c.B(t)); }, 0, phi_max, 1500), tractrix_role,
              "tractrix $T$");
   plot.curve(sample([&](double t) { return c.first_evolute(t); }, 0, phi_max, 1500), centrode_role,
              "fixed centrode $λ$");
-  sketch_line(plot, r.B, r.instant_center - r.B, moving_role, "moving centrode $l$");
+  sketch_line(plot, v, r.B, r.instant_center - r.B, moving_role, "moving centrode $l$");
   plot.segment(r.A, r.B, bar_role);
   plot.segment({0, 0}, r.A, circle_role);
   plot.label(0.5 * (r.A + r.B), "$a$", LabelAt::n);
   plot.label(0.5 * r.A, "$r_A$", LabelAt::nw);
-  plot.label(to_vec(c.B(geom::rad(250.0))), "$T$", LabelAt::e);
-  plot.label(c.first_evolute(geom::rad(120.0)), "$λ$", LabelAt::ne);
+  plot.label(to_vec(c.B(1.4 * phi)), "$T$", LabelAt::w);
+  plot.label(c.first_evolute(0.5 * phi), "$λ$", LabelAt::ne);
   plot.label(r.B + 1.5 * (r.B - r.instant_center).normalized() * a, "$l$", LabelAt::e);
   if (!spec.circles) {
     // phi at O from the X axis to OA; gamma at A from the direction of a to that of r_A.
@@ -292,7 +290,8 @@ std::vector<FigureDef> figliolini_sketch_figures() {
   v.push_back({"figliolini-1", "Sketch: linear tractrix T, drawbar AB, guide line, centrodes", lin,
                "", plain<figliolini_fig1>});
   std::vector<FigureParam> es = lin;
-  es.push_back({"x_P", 0.5, "the body point P on AB, as a fraction of a from B"});
+  es.push_back({"x_P", 0.5, "body point P: along BA from B, in units of a"});
+  es.push_back({"y_P", 0.5, "body point P: left of BA, in units of a"});
   v.push_back({"figliolini-2", "Sketch: Euler-Savary construction (inflection, return circles)", es,
                "", plain<figliolini_fig2>});
   auto circ = [](double phi) {
@@ -302,11 +301,11 @@ std::vector<FigureDef> figliolini_sketch_figures() {
   };
   v.push_back({"figliolini-5", "Sketch: inner circular tractrix, r_A, a, b, phi, gamma", circ(40),
                "", plain<figliolini_fig5>});
-  v.push_back({"figliolini-6", "Sketch: outer circular tractrix, r_A, a, b, phi, gamma", circ(20),
+  v.push_back({"figliolini-6", "Sketch: outer circular tractrix, r_A, a, b, phi, gamma", circ(10),
                "", plain<figliolini_fig6>});
   v.push_back({"figliolini-7", "Sketch: inner circular tractrix, Bresse circles and A'", circ(40),
                "", plain<figliolini_fig7>});
-  v.push_back({"figliolini-8", "Sketch: outer circular tractrix, Bresse circles and A'", circ(20),
+  v.push_back({"figliolini-8", "Sketch: outer circular tractrix, Bresse circles and A'", circ(10),
                "", plain<figliolini_fig8>});
   return v;
 }

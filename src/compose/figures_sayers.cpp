@@ -36,6 +36,15 @@ std::vector<Vec2> in_ft(const std::vector<Vec2>& m) {
   return out;
 }
 
+// The plot options of a plan view in feet.
+PlotOptions sayers_options(double width, double height, std::string caption, std::string title,
+                           int rows) {
+  PlotOptions o = options(width, height, std::move(caption), std::move(title), rows);
+  o.x_label = "X [ft]";
+  o.y_label = "Y [ft]";
+  return o;
+}
+
 const geom::Vehicle& sayers_vehicle(const FigureInputs& in) {
   if (!in.vehicle) bad("the Sayers figures need the Table 1 vehicle (FigureInputs::vehicle)");
   if (in.vehicle->size() < 2) bad("the Sayers figures need a vehicle of at least two units");
@@ -77,7 +86,6 @@ std::vector<Vec2> sayers_closed(const std::array<Vec2, 4>& corners) {
 }
 
 // ---- Fig. 2: two linked bicycle models
-// -----------------------------------------------------------
 
 Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
   const geom::Vehicle& v = sayers_vehicle(in);
@@ -85,24 +93,25 @@ Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
   const double L = v.units[0].wheelbase + v.units[1].wheelbase + 10;
   const geom::Trajectory t = geom::solve(v, geom::Path({{0, 0}, 0}, {geom::make_straight(L)}));
   const geom::VehicleState st = t.at(0);
-  Plot plot(options(85, 62,
-                    fmt::format("Fig. 2  Two linked “bicycle” models of the Sayers 1986 Table 1 "
-                                "tractor-semitrailer: {}; the hitch $H_1$ a positive offset "
-                                "$λ_1$ ahead of the tractor's effective rear axle $R_1$. Body "
-                                "outlines from the vehicle file (lengths partly assumed)",
-                                sayers_vehicle_values(v)),
-                    "Sayers 1986 Fig. 2", 2));
+  Plot plot(
+      sayers_options(85, 62,
+                     fmt::format("Fig. 2  Two linked “bicycle” models of the Sayers 1986 Table 1 "
+                                 "tractor-semitrailer: {}; the hitch $H_1$ a positive offset "
+                                 "$λ_1$ ahead of the tractor's effective rear axle $R_1$. Body "
+                                 "outlines from the vehicle file (lengths partly assumed)",
+                                 sayers_vehicle_values(v)),
+                     "Sayers 1986 Fig. 2", 2));
   Box box;
   for (std::size_t j = 0; j < v.size(); ++j)
     for (const auto& q : geom::body_corners(v, st, j)) box.extend(in_ft(q));
   const double w = box.height();
-  plot.view(box.min.x() - 3, box.max.x() + 3, box.min.y() - 2.2 * w, box.max.y() + 0.5 * w);
+  plot.view(box.min.x() - 3, box.max.x() + 3, box.min.y() - 2.0 * w, box.max.y() + 0.4 * w);
   for (std::size_t j = 0; j < v.size(); ++j)
     plot.curve(sayers_closed(geom::body_corners(v, st, j)), bar_role,
                j == 0 ? "body outlines" : "");
   const Vec2 F1 = in_ft(st.front[0]), R1 = in_ft(st.rear[0]), H1 = in_ft(st.front[1]),
              R2 = in_ft(st.rear[1]);
-  plot.curve({F1, R1}, centrode_role, "bicycle models (front point to rear axle)");
+  plot.curve({F1, R1}, centrode_role, "bicycle models");
   plot.curve({H1, R2}, centrode_role);
   // The equivalent axles across the track (the model's single wheel sits at their centre).
   for (std::size_t j = 0; j < v.size(); ++j) {
@@ -112,10 +121,10 @@ Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
       plot.segment(in_ft(geom::unit_point(st, j, xs[k], half)),
                    in_ft(geom::unit_point(st, j, xs[k], -half)), moving_role);
   }
-  const double y0 = box.min.y();
-  sayers_dimension(plot, R1, F1, R1.y() - y0 + 0.35 * w, "$L_1$", LabelAt::s);
-  sayers_dimension(plot, R1, H1, R1.y() - y0 + 0.35 * w, "$λ_1$", LabelAt::s);
-  sayers_dimension(plot, R2, H1, R2.y() - y0 + 1.15 * w, "$L_2$", LabelAt::s);
+  // Dimension lines below the vehicle (offsets to the right of the rear -> front direction).
+  sayers_dimension(plot, R1, F1, -(R1.y() - box.min.y() + 0.4 * w), "$L_1$", LabelAt::s);
+  sayers_dimension(plot, R1, H1, -(R1.y() - box.min.y() + 0.9 * w), "$λ_1$", LabelAt::s);
+  sayers_dimension(plot, R2, H1, -(R2.y() - box.min.y() + 1.4 * w), "$L_2$", LabelAt::s);
   plot.point(F1, "$F_1$", LabelAt::n);
   plot.point(R1, "$R_1$", LabelAt::nw);
   plot.point(H1, "$H_1$", LabelAt::ne);
@@ -123,7 +132,7 @@ Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
   return plot.finish();
 }
 
-// ---- Figs. 3-4: steady turning by repeated Pythagoras -------------------------------------------
+// ---- Figs. 3-4: steady turning by repeated Pythagoras
 
 int sayers_laps(const FigureParams& p) {
   need_count(p, "laps", 2, 40);
@@ -139,15 +148,16 @@ Figure sayers_fig3(const FigureParams& p, const FigureInputs& in) {
   const geom::VehicleState st = sayers_steady_configuration(v, R, sayers_laps(p));
   const geom::SteadyState eq = geom::steady_state(v, R);
   const Vec2 O(0, 0), F = in_ft(st.front[0]), B = in_ft(st.rear[0]);
-  Plot plot(options(85, 100,
-                    fmt::format("Fig. 3  Eq. (1), $R_1^2 = R_{{in}}^2 - L_1^2$: the tractor of "
-                                "Table 1 ($L_1$ = {:.1f} ft) with its front axle on a circle "
-                                "$R_{{in}}$ = {:g} ft, settled after {} laps; the body is tangent "
-                                "to the rear axle's circle. Solver $|OR_1|$ = {:.3f} ft, eq. (1) "
-                                "{:.3f} ft",
-                                v.units[0].wheelbase / sayers_ft, R / sayers_ft, sayers_laps(p),
-                                B.norm(), eq.axle_radii[0] / sayers_ft),
-                    "Sayers 1986 Fig. 3", 2));
+  Plot plot(sayers_options(
+      85, 100,
+      fmt::format("Fig. 3  Eq. (1), $R_1^2 = R_{{\\mathrm{{in}}}}^2 - L_1^2$: the tractor of "
+                  "Table 1 ($L_1$ = {:.1f} ft) with its front axle on a circle "
+                  "$R_{{\\mathrm{{in}}}}$ = {:g} ft, settled after {} laps; the body is tangent "
+                  "to the rear axle's circle. Solver $|OR_1|$ = {:.3f} ft, eq. (1) "
+                  "{:.3f} ft",
+                  v.units[0].wheelbase / sayers_ft, R / sayers_ft, sayers_laps(p), B.norm(),
+                  eq.axle_radii[0] / sayers_ft),
+      "Sayers 1986 Fig. 3", 2));
   Box box;
   box.extend(O);
   for (const auto& q : geom::body_corners(v, st, 0)) box.extend(in_ft(q));
@@ -160,7 +170,7 @@ Figure sayers_fig3(const FigureParams& p, const FigureInputs& in) {
   plot.segment(O, B, circle_role);
   plot.segment(B, F, centrode_role);
   sayers_right_angle(plot, B, F, O, 0.05 * R / sayers_ft);
-  plot.label(0.5 * F, "$R_{in}$", LabelAt::nw);
+  plot.label(0.5 * F, "$R_{\\mathrm{in}}$", LabelAt::nw);
   plot.label(0.5 * B, "$R_1$", LabelAt::se);
   plot.label(0.5 * (B + F), "$L_1$", LabelAt::e);
   plot.point(O, "$O$", LabelAt::sw);
@@ -181,16 +191,17 @@ Figure sayers_fig4(const FigureParams& p, const FigureInputs& in) {
   const geom::VehicleState st = sayers_steady_configuration(v, R, sayers_laps(p));
   const Vec2 O(0, 0), F = in_ft(st.front[0]), R1 = in_ft(st.rear[0]), H = in_ft(st.front[1]),
                       R2 = in_ft(st.rear[1]);
-  Plot plot(options(85, 112,
-                    fmt::format("Fig. 4  Eqs. (1)-(3) for the Table 1 tractor-semitrailer ({}) "
-                                "with its front axle on $R_{{in}}$ = {:g} ft, settled after {} "
-                                "laps: $R_h^2 = R_1^2 + λ_1^2$, $R_2^2 = R_h^2 - L_2^2$. Solver "
-                                "$R_1$, $R_h$, $R_2$ = {:.3f}, {:.3f}, {:.3f} ft; eqs. (1)-(3) "
-                                "{:.3f}, {:.3f}, {:.3f} ft",
-                                sayers_vehicle_values(v), R / sayers_ft, sayers_laps(p), R1.norm(),
-                                H.norm(), R2.norm(), eq.axle_radii[0] / sayers_ft,
-                                eq.hitch_radii[0] / sayers_ft, eq.axle_radii[1] / sayers_ft),
-                    "Sayers 1986 Fig. 4", 3));
+  Plot plot(sayers_options(
+      85, 112,
+      fmt::format("Fig. 4  Eqs. (1)-(3) for the Table 1 tractor-semitrailer ({}) "
+                  "with its front axle on $R_{{\\mathrm{{in}}}}$ = {:g} ft, settled after {} "
+                  "laps: $R_h^2 = R_1^2 + λ_1^2$, $R_2^2 = R_h^2 - L_2^2$. Solver "
+                  "$R_1$, $R_h$, $R_2$ = {:.3f}, {:.3f}, {:.3f} ft; eqs. (1)-(3) "
+                  "{:.3f}, {:.3f}, {:.3f} ft",
+                  sayers_vehicle_values(v), R / sayers_ft, sayers_laps(p), R1.norm(), H.norm(),
+                  R2.norm(), eq.axle_radii[0] / sayers_ft, eq.hitch_radii[0] / sayers_ft,
+                  eq.axle_radii[1] / sayers_ft),
+      "Sayers 1986 Fig. 4", 3));
   Box box;
   box.extend(O);
   for (std::size_t j = 0; j < v.size(); ++j)
@@ -209,7 +220,7 @@ Figure sayers_fig4(const FigureParams& p, const FigureInputs& in) {
   const double mark = 0.04 * R / sayers_ft;
   sayers_right_angle(plot, R1, F, O, mark);
   sayers_right_angle(plot, R2, H, O, mark);
-  plot.label(0.55 * F, "$R_{in}$", LabelAt::nw);
+  plot.label(0.55 * F, "$R_{\\mathrm{in}}$", LabelAt::nw);
   plot.label(0.45 * R1, "$R_1$", LabelAt::s);
   plot.label(0.7 * H, "$R_h$", LabelAt::n);
   plot.label(0.5 * R2, "$R_2$", LabelAt::se);
@@ -225,7 +236,6 @@ Figure sayers_fig4(const FigureParams& p, const FigureInputs& in) {
 }
 
 // ---- Fig. 11: the four turns
-// ---------------------------------------------------------------------
 
 void sayers_check_turn(const FigureParams& p) {
   need_positive(p, "R");
@@ -238,28 +248,34 @@ Figure sayers_fig11(const FigureParams& p, const FigureInputs& in) {
   sayers_check_turn(p);
   const double R = get(p, "R") * sayers_ft, exit = get(p, "exit") * sayers_ft;
   const double approach = 60 * sayers_ft;
-  Plot plot(options(85, 118,
-                    fmt::format("Fig. 11  Sayers 1986 Table 1 tractor-semitrailer ({}) in a "
-                                "{:g}-ft-radius right turn of 90°, 180°, 270° and 360° after a "
-                                "60-ft approach, each followed by a {:g}-ft exit straight (added "
-                                "here to tell the four turns apart): traces of the left front "
-                                "corner of the tractor and of the midpoint of the semitrailer's "
-                                "right wheels; adaptive solver, tolerance 10⁻⁸ m",
-                                sayers_vehicle_values(v), get(p, "R"), get(p, "exit")),
-                    "Sayers 1986 Fig. 11", 2));
+  Plot plot(
+      sayers_options(85, 118,
+                     fmt::format("Fig. 11  Sayers 1986 Table 1 tractor-semitrailer ({}) in a "
+                                 "{:g}-ft-radius right turn of 90°, 180°, 270° and 360° after a "
+                                 "60-ft approach, each followed by a {:g}-ft exit straight (added "
+                                 "here to tell the four turns apart): traces of the left front "
+                                 "corner of the tractor and of the midpoint of the semitrailer's "
+                                 "right wheels; adaptive solver, tolerance 10⁻⁸ m",
+                                 sayers_vehicle_values(v), get(p, "R"), get(p, "exit")),
+                     "Sayers 1986 Fig. 11", 2));
   const Vec2 centre = in_ft(Vec2(R, 0));
-  const double reach = (R + 8 * sayers_ft + exit) / sayers_ft;
-  plot.view(centre.x() - reach, centre.x() + reach, centre.y() - reach,
-            centre.y() + std::max(reach, 0.0));
   const double turns[] = {90, 180, 270, 360};
-  for (int k = 0; k < 4; ++k) {
-    const auto t = sayers_turn_traces(v, approach, R, geom::rad(turns[k]), exit, 1200);
+  std::vector<SayersTurnTraces> traces;
+  Box box;
+  for (double turn : turns) {
+    traces.push_back(sayers_turn_traces(v, approach, R, geom::rad(turn), exit, 1200));
+    for (const auto* line :
+         {&traces.back().front_corner, &traces.back().rear_wheels, &traces.back().lead})
+      for (const auto& q : *line) box.extend(in_ft(q));
+  }
+  plot.view(box.min.x() - 6, box.max.x() + 14, box.min.y() - 4, box.max.y() + 6);
+  for (std::size_t k = 0; k < traces.size(); ++k) {
+    const auto& t = traces[k];
     const bool first = k == 0;
-    plot.curve(in_ft(t.lead), path_role, first ? "input path (front-axle centre)" : "");
-    plot.curve(in_ft(t.left_path), "plot_guide", first ? "4 ft left of the input path" : "");
-    plot.curve(in_ft(t.front_corner), centrode_role, first ? "left front corner of tractor" : "");
-    plot.curve(in_ft(t.rear_wheels), tractrix_role,
-               first ? "midpoint of the semitrailer's right wheels" : "");
+    plot.curve(in_ft(t.lead), path_role, first ? "input path" : "");
+    plot.curve(in_ft(t.left_path), "plot_guide", first ? "4 ft left of it" : "");
+    plot.curve(in_ft(t.front_corner), centrode_role, first ? "left front corner" : "");
+    plot.curve(in_ft(t.rear_wheels), tractrix_role, first ? "semitrailer's right wheels" : "");
     plot.label(in_ft(t.front_corner.back()), fmt::format("{:g}°", turns[k]), LabelAt::e);
   }
   plot.point(centre, "turn centre", LabelAt::se);
@@ -267,7 +283,6 @@ Figure sayers_fig11(const FigureParams& p, const FigureInputs& in) {
 }
 
 // ---- Fig. 13: the continued turn
-// -----------------------------------------------------------------
 
 Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
   const geom::Vehicle& v = sayers_vehicle(in);
@@ -286,15 +301,17 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
         geom::deg(o.pushed[0].s_begin / R), geom::deg(o.pushed[0].s_end / R));
   PlotOptions opt =
       options(85, 92,
-              fmt::format("Fig. 13  Offtracking of the semitrailer axle, $R - |OR_2|$ "
-                          "(+ inboard), of the Table 1 tractor-semitrailer ({}) in "
+              fmt::format("Fig. 13  Radial offtracking $R - |OR_2|$ of the semitrailer "
+                          "axle about the turn centre $O$ (+ inboard; negative at first, while "
+                          "the axle is still back on the approach), Table 1 tractor-semitrailer "
+                          "({}), in "
                           "a {:g}-ft-radius right turn continued for {:g}°: {} "
                           "(geometric events of the solver)",
                           sayers_vehicle_values(v), get(p, "R"), turn_deg, interval),
               "Sayers 1986 Fig. 13", 1);
   opt.equal_aspect = false;
-  opt.x_label = "distance travelled by the front axle from the start of the turn [ft]";
-  opt.y_label = "offtracking [ft]";
+  opt.x_label = "front-axle travel from the start of the turn [ft]";
+  opt.y_label = "radial offtracking [ft]";
   Plot plot(opt);
   double lo = 0, hi = 0;
   for (double y : o.offtracking) {
@@ -315,8 +332,8 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
     pulled.push_back(in_it ? Vec2(NAN, NAN) : q);
     pushed.push_back(in_it ? q : Vec2(NAN, NAN));
   }
-  plot.curve(pulled, centrode_role, "offtracking, semitrailer pulled");
-  plot.curve(pushed, "plot_curve_4", "while it is pushed backwards");
+  plot.curve(pulled, centrode_role, "semitrailer pulled");
+  plot.curve(pushed, "plot_curve_4", "pushed backwards");
   for (const auto& e : o.pushed) {
     const double a = e.s_begin / sayers_ft, b = e.s_end / sayers_ft, y = hi + 0.1 * span;
     plot.segment({a, lo - span}, {a, hi + 0.14 * span}, "plot_guide");
@@ -324,9 +341,12 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
     plot.segment({a, y}, {b, y}, "circle");
     plot.label({0.5 * (a + b), y}, "pushed backwards", LabelAt::n);
   }
-  for (double lap = 360; lap < turn_deg; lap += 360)
-    plot.label({geom::rad(lap) * R / sayers_ft, lo - 0.04 * span}, fmt::format("{:g}°", lap),
-               LabelAt::n);
+  // Each completed lap: a tick up from the bottom of the box, lettered.
+  for (double lap = 360; lap < turn_deg; lap += 360) {
+    const double x = geom::rad(lap) * R / sayers_ft, y0 = lo - 0.08 * span;
+    plot.segment({x, y0}, {x, y0 + 0.06 * span}, "axes");
+    plot.label({x, y0 + 0.06 * span}, fmt::format("{:g}°", lap), LabelAt::n);
+  }
   return plot.finish();
 }
 

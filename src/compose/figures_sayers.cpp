@@ -319,7 +319,7 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
     hi = std::max(hi, y / sayers_ft);
   }
   const double x1 = o.distance.back() / sayers_ft, span = hi - lo;
-  plot.view(0, x1, lo - 0.08 * span, hi + 0.2 * span);
+  plot.view(0, x1, lo - 0.08 * span, hi + 0.4 * span);
   std::vector<Vec2> pulled, pushed;
   auto inside = [&](double d) {
     for (const auto& e : o.pushed)
@@ -335,9 +335,9 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
   plot.curve(pulled, centrode_role, "semitrailer pulled");
   plot.curve(pushed, "plot_curve_4", "pushed backwards");
   for (const auto& e : o.pushed) {
-    const double a = e.s_begin / sayers_ft, b = e.s_end / sayers_ft, y = hi + 0.1 * span;
-    plot.segment({a, lo - span}, {a, hi + 0.14 * span}, "plot_guide");
-    plot.segment({b, lo - span}, {b, hi + 0.14 * span}, "plot_guide");
+    const double a = e.s_begin / sayers_ft, b = e.s_end / sayers_ft, y = hi + 0.12 * span;
+    plot.segment({a, lo - span}, {a, hi + 0.16 * span}, "plot_guide");
+    plot.segment({b, lo - span}, {b, hi + 0.16 * span}, "plot_guide");
     plot.segment({a, y}, {b, y}, "circle");
     plot.label({0.5 * (a + b), y}, "pushed backwards", LabelAt::n);
   }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "compose/caption_text.hpp"
 #include "compose/figure_kit.hpp"
 #include "compose/figures.hpp"
 #include "geom/bresse.hpp"
@@ -31,6 +32,12 @@ namespace tx = geom::tractrix;
 // The points of an arc of radius r about c from angle t0 to t1 (radians, CCW): an angle mark.
 std::vector<Vec2> sketch_angle_arc(const Vec2& c, double r, double t0, double t1) {
   return sample([&](double t) { return Vec2(c + r * Vec2(std::cos(t), std::sin(t))); }, t0, t1, 90);
+}
+
+// The figure options with the caption's math runs kept on one line each.
+PlotOptions sketch_options(double width, double height, const std::string& caption,
+                           std::string title, int rows) {
+  return options(width, height, keep_math_together(caption), std::move(title), rows);
 }
 
 // A box around `points`, each widened by `pad`.
@@ -66,13 +73,14 @@ Figure figliolini_fig1(const FigureParams& p) {
   check_sketch_linear(p);
   const double a = get(p, "a"), s = get(p, "s");
   const auto r = geom::linear_drawbar(a, s);
-  Plot plot(options(85, 105,
-                    fmt::format("Fig. 1  Linear tractrix $T$ (dashed) traced by $B$ while $A$ runs "
-                                "up the $Y$ axis (the guide line); moving $l$ and fixed $λ$ "
-                                "centrodes, evolute $e$ of $λ$; drawbar $a$ = {} m, $A$ at "
-                                "$s$ = {} m from $A_0$",
-                                a, s),
-                    "Figliolini 2023 Fig. 1", 3));
+  Plot plot(sketch_options(
+      85, 105,
+      fmt::format("Fig. 1  Linear tractrix $T$ (dashed) traced by $B$ while $A$ runs "
+                  "up the $Y$ axis (the guide line); moving $l$ and fixed $λ$ "
+                  "centrodes, evolute $e$ of $λ$; drawbar $a$ = {} m, $A$ at "
+                  "$s$ = {} m from $A_0$",
+                  a, s),
+      "Figliolini 2023 Fig. 1", 3));
   SketchView v;
   v.take({-0.3 * a, -0.9 * a}, 0);
   v.take({3.0 * a, 2.4 * a}, 0);
@@ -115,17 +123,17 @@ Figure figliolini_fig2(const FigureParams& p) {
   const Vec2 P = geom::drawbar_point(r, xm * a, ym * a);
   const geom::EulerSavaryPoint es = geom::euler_savary_point(r, P);
   const double D = r.inflection_diameter;
-  Plot plot(
-      options(85, 112,
-              fmt::format("Fig. 2  Euler–Savary construction for the linear tractrix "
-                          "($a$ = {} m, $s$ = {} m): inflection circle ℐ through $A$ and the "
-                          "inflection pole $W$, return circle ℛ through the cuspidal pole "
-                          "$R ≡ Ω_λ$, both of diameter $Δ = |ρ_λ|$ = {:.3f} m, tangent to the "
-                          "centrodes at $I$; a body point $P$ at ({}$a$, {}$a$) in the "
-                          "drawbar's frame (origin $B$, $x$ along $BA$) with, on line $IP$, its "
-                          "inflection point $P′$ and its centre of curvature $Ω_P$ by eq. (35)",
-                          a, s, D, xm, ym),
-              "Figliolini 2023 Fig. 2", 3));
+  Plot plot(sketch_options(
+      85, 112,
+      fmt::format("Fig. 2  Euler–Savary construction for the linear tractrix "
+                  "($a$ = {} m, $s$ = {} m): inflection circle ℐ through $A$ and the "
+                  "inflection pole $W$, return circle ℛ through the cuspidal pole "
+                  "$R ≡ Ω_λ$, both of diameter $Δ = |ρ_λ|$ = {:.3f} m, tangent to the "
+                  "centrodes at $I$; a body point $P$ at ({}$a$, {}$a$) in the "
+                  "drawbar's frame (origin $B$, $x$ along $BA$) with, on line $IP$, its "
+                  "inflection point $P′$ and its centre of curvature $Ω_P$ by eq. (35)",
+                  a, s, D, xm, ym),
+      "Figliolini 2023 Fig. 2", 3));
   SketchView v;
   v.take(r.inflection_center, 0.5 * D + 0.1 * a);
   v.take(r.return_center, 0.5 * D + 0.1 * a);
@@ -186,11 +194,12 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
   const double phi = geom::rad(phi_deg);
   const auto r = geom::circular_drawbar(c, phi);
   const double gamma = c.gamma(phi);
-  Plot plot(options(85, 112,
-                    fmt::format("{}; $a$ = {} m, $r_A$ = {} m, $b$ = {:.3f} m, $φ$ = {}°, "
-                                "$γ$ = {:.1f}°",
-                                spec.caption, a, rA, c.b(), phi_deg, geom::deg(gamma)),
-                    spec.title, 3));
+  Plot plot(sketch_options(85, 112,
+                           fmt::format("{}; $a$ = {} m, $r_A$ = {} m, $b$ = {:.3f} m, $φ$ = {}°, "
+                                       "$γ$ = {:.1f}°; $T$ and $λ$ drawn for $0 ≤ φ ≤$ {:g}°",
+                                       spec.caption, a, rA, c.b(), phi_deg, geom::deg(gamma),
+                                       std::max(180.0, phi_deg + 90)),
+                           spec.title, 3));
   SketchView v;
   // The sketch's view: O, A_0, B_0 and the configuration (the circles of A and b cut by it).
   for (const Vec2& q : {Vec2(0, 0), to_vec(c.A(0.0)), to_vec(c.B(0.0)), r.A, r.B, r.instant_center})
@@ -200,7 +209,7 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
     v.take(r.return_center, 0.5 * r.return_diameter + 0.05 * rA);
   }
   v.apply(plot);
-  const double phi_max = std::max(pi, phi + pi / 2);  // T, lambda drawn for 0..phi_max
+  const double phi_max = geom::rad(std::max(180.0, phi_deg + 90));  // T, lambda: 0..phi_max
   plot.circle({0, 0}, rA, path_role, "path of $A$ (circle $r_A$)");
   plot.circle({0, 0}, c.b(), "plot_guide", "asymptote $|OB| = b$");
   plot.curve(sample([&](double t) { return to_vec(c.B(t)); }, 0, phi_max, 1500), tractrix_role,
@@ -212,13 +221,13 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
   plot.segment({0, 0}, r.A, circle_role);
   plot.label(0.5 * (r.A + r.B), "$a$", LabelAt::n);
   plot.label(0.5 * r.A, "$r_A$", LabelAt::nw);
-  plot.label(to_vec(c.B(1.4 * phi)), "$T$", LabelAt::w);
+  plot.label(to_vec(c.B(phi + geom::rad(50.0))), "$T$", LabelAt::w);
   plot.label(c.first_evolute(0.5 * phi), "$λ$", LabelAt::ne);
-  plot.label(r.B + 1.5 * (r.B - r.instant_center).normalized() * a, "$l$", LabelAt::e);
+  plot.label(r.B + 0.5 * a * (r.B - r.instant_center).normalized(), "$l$", LabelAt::s);
   if (!spec.circles) {
     // phi at O from the X axis to OA; gamma at A from the direction of a to that of r_A.
     plot.segment({0, 0}, r.B, circle_role);
-    plot.label(0.6 * r.B, "$b$", LabelAt::se);
+    plot.label(0.35 * r.B, "$b$", LabelAt::se);
     plot.segment({0, 0}, {1.08 * rA, 0}, circle_role);
     plot.curve(sketch_angle_arc({0, 0}, 0.3 * rA, 0, phi), circle_role);
     plot.label(0.3 * rA * Vec2(std::cos(0.5 * phi), std::sin(0.5 * phi)), "$φ$", LabelAt::e);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "compose/caption_text.hpp"
 #include "compose/figure_kit.hpp"
 #include "compose/figures.hpp"
 #include "geom/solve.hpp"
@@ -39,7 +40,7 @@ std::vector<Vec2> in_ft(const std::vector<Vec2>& m) {
 // The plot options of a plan view in feet.
 PlotOptions sayers_options(double width, double height, std::string caption, std::string title,
                            int rows) {
-  PlotOptions o = options(width, height, std::move(caption), std::move(title), rows);
+  PlotOptions o = options(width, height, keep_math_together(caption), std::move(title), rows);
   o.x_label = "X [ft]";
   o.y_label = "Y [ft]";
   return o;
@@ -248,16 +249,20 @@ Figure sayers_fig11(const FigureParams& p, const FigureInputs& in) {
   sayers_check_turn(p);
   const double R = get(p, "R") * sayers_ft, exit = get(p, "exit") * sayers_ft;
   const double approach = 60 * sayers_ft;
-  Plot plot(
-      sayers_options(85, 118,
-                     fmt::format("Fig. 11  Sayers 1986 Table 1 tractor-semitrailer ({}) in a "
-                                 "{:g}-ft-radius right turn of 90°, 180°, 270° and 360° after a "
-                                 "60-ft approach, each followed by a {:g}-ft exit straight (added "
-                                 "here to tell the four turns apart): traces of the left front "
-                                 "corner of the tractor and of the midpoint of the semitrailer's "
-                                 "right wheels; adaptive solver, tolerance 10⁻⁸ m",
-                                 sayers_vehicle_values(v), get(p, "R"), get(p, "exit")),
-                     "Sayers 1986 Fig. 11", 2));
+  Plot plot(sayers_options(
+      85, 118,
+      fmt::format("Fig. 11  Sayers 1986 Table 1 tractor-semitrailer ({}) in a "
+                  "{:g}-ft-radius right turn of 90°, 180°, 270° and 360° after a "
+                  "60-ft approach, each followed by a {:g}-ft exit straight (added "
+                  "here to tell the four turns apart): traces of the left front "
+                  "corner of the tractor ($P_x$ = {:.1f} ft, $P_y$ = {:.1f} ft to "
+                  "the left) and of the midpoint of the semitrailer's right wheels "
+                  "($P_x$ = 0, $P_y$ = {:.2f} ft to the right), the input path and "
+                  "the path 4 ft to its left; adaptive solver, tolerance 10⁻⁸ m",
+                  sayers_vehicle_values(v), get(p, "R"), get(p, "exit"),
+                  v.units[0].body_front_x() / sayers_ft, 0.5 * v.units[0].width / sayers_ft,
+                  0.5 * v.units.back().track / sayers_ft),
+      "Sayers 1986 Fig. 11", 2));
   const Vec2 centre = in_ft(Vec2(R, 0));
   const double turns[] = {90, 180, 270, 360};
   std::vector<SayersTurnTraces> traces;
@@ -299,16 +304,17 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
         "({:.0f}° to {:.0f}° of turn)",
         o.pushed[0].s_begin / sayers_ft, o.pushed[0].s_end / sayers_ft,
         geom::deg(o.pushed[0].s_begin / R), geom::deg(o.pushed[0].s_end / R));
-  PlotOptions opt =
-      options(85, 92,
-              fmt::format("Fig. 13  Radial offtracking $R - |OR_2|$ of the semitrailer "
-                          "axle about the turn centre $O$ (+ inboard; negative at first, while "
-                          "the axle is still back on the approach), Table 1 tractor-semitrailer "
-                          "({}), in "
-                          "a {:g}-ft-radius right turn continued for {:g}°: {} "
-                          "(geometric events of the solver)",
-                          sayers_vehicle_values(v), get(p, "R"), turn_deg, interval),
-              "Sayers 1986 Fig. 13", 1);
+  PlotOptions opt = sayers_options(
+      85, 92,
+      fmt::format("Fig. 13  Radial offtracking $R - |OR_2|$ of the semitrailer "
+                  "axle about the turn centre $O$ (+ inboard; negative at first, while "
+                  "the axle is still back on the approach), Table 1 tractor-semitrailer "
+                  "({}), in "
+                  "a {:g}-ft-radius right turn continued for {:g}° after a 60-ft "
+                  "approach: {} "
+                  "(geometric events of the solver)",
+                  sayers_vehicle_values(v), get(p, "R"), turn_deg, interval),
+      "Sayers 1986 Fig. 13", 1);
   opt.equal_aspect = false;
   opt.x_label = "front-axle travel from the start of the turn [ft]";
   opt.y_label = "radial offtracking [ft]";

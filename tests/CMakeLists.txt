@@ -64,7 +64,7 @@ offtrack_add_test_suite(render
           plot_test.cpp scale_test.cpp
   LIBS offtrack::render offtrack::compose fmt::fmt)
 offtrack_add_test_suite(compose
-  SOURCES figures_test.cpp figures_sayers_test.cpp figures_wang_test.cpp style_file_test.cpp
+  SOURCES figures_test.cpp figures_figliolini_sketches_test.cpp figures_sayers_test.cpp figures_wang_test.cpp style_file_test.cpp
   LIBS offtrack::compose fmt::fmt)
 
 # The bad-input table (tests/bad/cases.txt): one test bad.NAME per line.

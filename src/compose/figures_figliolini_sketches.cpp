@@ -217,6 +217,7 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
   plot.curve(sample([&](double t) { return c.first_evolute(t); }, 0, phi_max, 1500), centrode_role,
              "fixed centrode $λ$");
   sketch_line(plot, v, r.B, r.instant_center - r.B, moving_role, "moving centrode $l$");
+  plot.segment(to_vec(c.A(0.0)), to_vec(c.B(0.0)), "plot_guide");  // the start A_0 B_0
   plot.segment(r.A, r.B, bar_role);
   plot.segment({0, 0}, r.A, circle_role);
   plot.label(0.5 * (r.A + r.B), "$a$", LabelAt::n);
@@ -227,7 +228,7 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
   if (!spec.circles) {
     // phi at O from the X axis to OA; gamma at A from the direction of a to that of r_A.
     plot.segment({0, 0}, r.B, circle_role);
-    plot.label(0.35 * r.B, "$b$", LabelAt::se);
+    plot.label(0.35 * r.B, "$|OB|$", LabelAt::se);  // = b only as phi -> inf
     plot.segment({0, 0}, {1.08 * rA, 0}, circle_role);
     plot.curve(sketch_angle_arc({0, 0}, 0.3 * rA, 0, phi), circle_role);
     plot.label(0.3 * rA * Vec2(std::cos(0.5 * phi), std::sin(0.5 * phi)), "$φ$", LabelAt::e);

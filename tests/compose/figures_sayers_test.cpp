@@ -83,9 +83,10 @@ TEST_CASE("compose.figures_sayers.fig11_traces_agree_with_sayers_method_and_the_
   CHECK(at_1ft / at_tenth > 7);
   CHECK(at_1ft / at_tenth < 13);
   // Printed in the paper: "Equation 3 (the SAE formula) has no solution for this vehicle" at
-  // 41 ft, and the caption's "45 ft to the outside front wheel": the left front wheel, 4 ft left
-  // of the front-axle centre on the steered axle, measured on the solved state at the end of the
-  // 360-degree arc.
+  // 41 ft, and the caption's "45 ft to the outside front wheel", the nominal 41 + 4 ft (half the
+  // 8-ft width). The left front wheel centre sits 4 ft out along the front axle, perpendicular to
+  // the tractor's axis and so turned from the radius by the steer angle: its radius is a little
+  // less, measured 44.65 ft on the solved state at the end of the 360-degree arc.
   CHECK_FALSE(geom::steady_state(v, R).feasible);
   const geom::Trajectory t360 = geom::solve(v, sayers_turn_path(approach, R, 2 * geom::pi, 0));
   const geom::VehicleState end = t360.at(t360.length());

@@ -95,7 +95,7 @@ Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
   const geom::Trajectory t = geom::solve(v, geom::Path({{0, 0}, 0}, {geom::make_straight(L)}));
   const geom::VehicleState st = t.at(0);
   Plot plot(
-      sayers_options(85, 62,
+      sayers_options(85, 70,
                      fmt::format("Fig. 2  Two linked “bicycle” models of the Sayers 1986 Table 1 "
                                  "tractor-semitrailer: {}; the hitch $H_1$ a positive offset "
                                  "$λ_1$ ahead of the tractor's effective rear axle $R_1$. Body "
@@ -106,7 +106,7 @@ Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
   for (std::size_t j = 0; j < v.size(); ++j)
     for (const auto& q : geom::body_corners(v, st, j)) box.extend(in_ft(q));
   const double w = box.height();
-  plot.view(box.min.x() - 3, box.max.x() + 3, box.min.y() - 2.0 * w, box.max.y() + 0.4 * w);
+  plot.view(box.min.x() - 3, box.max.x() + 3, box.min.y() - 2.9 * w, box.max.y() + 0.4 * w);
   for (std::size_t j = 0; j < v.size(); ++j)
     plot.curve(sayers_closed(geom::body_corners(v, st, j)), bar_role,
                j == 0 ? "body outlines" : "");
@@ -123,9 +123,9 @@ Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
                    in_ft(geom::unit_point(st, j, xs[k], -half)), moving_role);
   }
   // Dimension lines below the vehicle (offsets to the right of the rear -> front direction).
-  sayers_dimension(plot, R1, F1, -(R1.y() - box.min.y() + 0.4 * w), "$L_1$", LabelAt::s);
-  sayers_dimension(plot, R1, H1, -(R1.y() - box.min.y() + 0.9 * w), "$λ_1$", LabelAt::s);
-  sayers_dimension(plot, R2, H1, -(R2.y() - box.min.y() + 1.4 * w), "$L_2$", LabelAt::s);
+  sayers_dimension(plot, R1, F1, -(R1.y() - box.min.y() + 0.6 * w), "$L_1$", LabelAt::s);
+  sayers_dimension(plot, R1, H1, -(R1.y() - box.min.y() + 1.4 * w), "$λ_1$", LabelAt::s);
+  sayers_dimension(plot, R2, H1, -(R2.y() - box.min.y() + 2.2 * w), "$L_2$", LabelAt::s);
   plot.point(F1, "$F_1$", LabelAt::n);
   plot.point(R1, "$R_1$", LabelAt::nw);
   plot.point(H1, "$H_1$", LabelAt::ne);

@@ -194,10 +194,10 @@ Figure sayers_fig4(const FigureParams& p, const FigureInputs& in) {
                       R2 = in_ft(st.rear[1]);
   Plot plot(sayers_options(
       85, 112,
-      fmt::format("Fig. 4  Eqs. (1)-(3) for the Table 1 tractor-semitrailer ({}) "
+      fmt::format("Fig. 4  Eqs. (1)–(3) for the Table 1 tractor-semitrailer ({}) "
                   "with its front axle on $R_{{\\mathrm{{in}}}}$ = {:g} ft, settled after {} "
                   "laps: $R_h^2 = R_1^2 + λ_1^2$, $R_2^2 = R_h^2 - L_2^2$. Solver "
-                  "$R_1$, $R_h$, $R_2$ = {:.3f}, {:.3f}, {:.3f} ft; eqs. (1)-(3) "
+                  "$R_1$, $R_h$, $R_2$ = {:.3f}, {:.3f}, {:.3f} ft; eqs. (1)–(3) "
                   "{:.3f}, {:.3f}, {:.3f} ft",
                   sayers_vehicle_values(v), R / sayers_ft, sayers_laps(p), R1.norm(), H.norm(),
                   R2.norm(), eq.axle_radii[0] / sayers_ft, eq.hitch_radii[0] / sayers_ft,
@@ -432,7 +432,7 @@ std::vector<FigureDef> sayers_figures() {
                "sayers-table1",
                sayers_fig3});
   v.push_back({"sayers-4",
-               "Sketch: eqs. (1)-(3), the Table 1 vehicle in a steady turn",
+               "Sketch: eqs. (1)–(3), the Table 1 vehicle in a steady turn",
                {{"R", 60, "radius of the front axle's circle, ft (eq. 3 needs > 43.6)"},
                 {"laps", 12, "laps driven before the configuration is drawn"}},
                "sayers-table1",

@@ -247,7 +247,8 @@ int run(const AnalyzeOptions& o) {
   const geom::SweptPath swept = geom::sweep(traj, sw);
   const geom::Metrics m = geom::analyze(traj, swept, step_m);
 
-  const PlanCheck check = check_plan(o.plan, in.origin, traj, swept, units);
+  const PlanCheck check =
+      check_plan(o.plan, in.plan ? &*in.plan : nullptr, in.origin, traj, swept, units);
   for (const auto& c : check.conflicts)
     warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
                      c.conflict.max_intrusion / to_m, io::name(units)));

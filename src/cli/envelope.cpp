@@ -124,7 +124,8 @@ int run(const EnvelopeOptions& o) {
   const geom::Track* outer_wheel = &swept.outer_front_wheel(side);
   const geom::Track* inner_wheel = &swept.inner_rear_wheel(side);
 
-  const PlanCheck check = check_plan(o.plan, in.origin, traj, swept, units);
+  const PlanCheck check =
+      check_plan(o.plan, in.plan ? &*in.plan : nullptr, in.origin, traj, swept, units);
   const ToPlan to_plan{in.origin + check.place, check.rotation};
   for (const auto& c : check.conflicts)
     warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,

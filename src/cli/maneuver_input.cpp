@@ -35,6 +35,10 @@ ManeuverInput load_maneuver(const ManeuverArgs& args) {
     m.inputs = {t.file, t.vehicle_file};
     if (!t.maneuver_file.empty()) m.inputs.push_back(t.maneuver_file);
     m.design_turn = t.design_turn;
+    m.origin = t.origin;
+    m.notes = std::move(t.notes);
+    m.plan = std::move(t.plan);
+    if (m.plan) m.inputs.push_back(m.plan->file);
     return m;
   }
   if (args.vehicle.empty() || args.path.empty())

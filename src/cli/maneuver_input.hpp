@@ -9,6 +9,7 @@
 
 #include "geom/design_turn.hpp"
 #include "geom/path.hpp"
+#include "io/template_file.hpp"
 #include "io/units.hpp"
 #include "io/vehicle_file.hpp"
 
@@ -31,8 +32,9 @@ struct ManeuverInput {
   std::string path_name;              ///< the path file, or "TEMPLATE [design_turn]"
   std::vector<std::string> inputs;    ///< every file read (an output must not overwrite one)
   std::optional<geom::DesignTurn> design_turn;  ///< SI, for a template's design turn
-  geom::Vec2 origin{0.0, 0.0};     ///< metres: plan coordinates of the path's local (0, 0)
-  std::vector<std::string> notes;  ///< changes made to a drawn path (fillets, transitions)
+  geom::Vec2 origin{0.0, 0.0};           ///< metres: plan coordinates of the path's local (0, 0)
+  std::vector<std::string> notes;        ///< changes made to a drawn path (fillets, transitions)
+  std::optional<io::TemplatePlan> plan;  ///< a template's [plan]
 };
 
 /// Declares the positional TEMPLATE and --vehicle/--path on `app` (neither required: load()

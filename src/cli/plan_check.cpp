@@ -10,17 +10,18 @@
 
 namespace offtrack::cli {
 
-void add_plan_options(CLI::App* app, PlanArgs& a) {
+void add_plan_options(CLI::App* app, PlanArgs& a, bool strict) {
   app->add_option("--plan", a.plan, "base plan to check against (DXF or GeoJSON)");
   app->add_option("--plan-units", a.plan_units,
                   "the plan's length unit when the file does not say (m, mm, cm, ft, in, us_ft)");
   app->add_option("--obstacles", a.obstacles,
                   "plan layers whose lines and polygons the vehicle must clear (comma-separated)");
-  app->add_option("--clearance", a.clearance,
-                  "clearance added round the swept envelope, in the output units (default 0)");
+  a.clearance_option =
+      app->add_option("--clearance", a.clearance,
+                      "clearance added round the swept envelope, in the output units (default 0)");
   app->add_option("--place", a.place,
                   "x,y,rotation_deg: where the maneuver's origin lies in plan coordinates");
-  app->add_flag("--strict", a.strict, "exit 1 when there is any conflict");
+  if (strict) app->add_flag("--strict", a.strict, "exit 1 when there is any conflict");
 }
 
 namespace {
@@ -34,20 +35,20 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-geom::Vec2 rotate(const geom::Vec2& p, double a) {
-  return {std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y()};
-}
-
 }  // namespace
 
-PlanCheck check_plan(const PlanArgs& a, const geom::Vec2& path_origin, const geom::Trajectory& traj,
-                     const geom::SweptPath& swept, io::Units units) {
-  PlanCheck c;
+compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, io::Units units) {
+  compose::PlanRequest r;
   const double to_m = io::metres_per(units);
-  if (!(std::isfinite(a.clearance) && a.clearance >= 0))
-    throw io::InputError({}, "--clearance",
-                         fmt::format("must be a finite length >= 0 (got {})", a.clearance));
-  c.clearance = a.clearance * to_m;
+  const bool clearance_given = a.clearance_option && a.clearance_option->count() > 0;
+  if (clearance_given) {
+    if (!(std::isfinite(a.clearance) && a.clearance >= 0))
+      throw io::InputError({}, "--clearance",
+                           fmt::format("must be a finite length >= 0 (got {})", a.clearance));
+    r.clearance = a.clearance * to_m;
+  } else if (t) {
+    r.clearance = t->clearance;
+  }
   if (!a.place.empty()) {
     const std::vector<std::string> parts = split(a.place);
     double v[3];
@@ -61,44 +62,43 @@ PlanCheck check_plan(const PlanArgs& a, const geom::Vec2& path_origin, const geo
       throw io::InputError({}, "--place",
                            fmt::format("expected x,y,rotation_deg (got {})", a.place),
                            "e.g. --place 612040.5,4810220.0,90");
-    c.place = geom::Vec2(v[0] * to_m, v[1] * to_m);
-    c.rotation = geom::rad(v[2]);
+    r.place = geom::Vec2(v[0] * to_m, v[1] * to_m);
+    r.rotation = geom::rad(v[2]);
+  } else if (t) {
+    r.place = t->place;
+    r.rotation = t->rotation;
   }
-  if (a.plan.empty()) {
+  if (!a.plan.empty()) {
+    r.plan = io::read_plan(
+        a.plan, a.plan_units.empty() ? std::nullopt : std::optional<std::string>(a.plan_units),
+        io::Location{a.plan, 0, 0});
+    r.obstacles = split(a.obstacles);
+    r.show = r.obstacles;  // a plan from the command line: its obstacles are what is shown
+    return r;
+  }
+  if (!a.plan_units.empty())
+    throw io::InputError({}, "--plan-units", "needs --plan", "give the plan file with --plan");
+  if (!t) {
     if (!a.obstacles.empty())
       throw io::InputError({}, "--obstacles", "needs --plan", "give the plan file with --plan");
-    if (c.clearance > 0) c.region = geom::offset_envelope(swept.envelope, c.clearance);
-    return c;
+    return r;
   }
-  c.active = true;
-  c.plan = io::read_plan(
-      a.plan, a.plan_units.empty() ? std::nullopt : std::optional<std::string>(a.plan_units),
-      io::Location{a.plan, 0, 0});
-  c.region = geom::offset_envelope(swept.envelope, c.clearance, c.arc_tolerance);
-  // plan local q -> path frame p = R(-rot) (q + shift), shift = plan origin - path origin - place.
-  c.shift = c.plan.origin - path_origin - c.place;
-  std::vector<geom::Obstacle> obstacles;
-  std::vector<const io::PlanShape*> shapes;
-  for (const std::string& layer : split(a.obstacles))
-    for (const io::PlanShape* s : c.plan.on_layer(layer, {}, "--obstacles")) {
-      geom::Obstacle o;
-      for (const geom::Vec2& q : s->points) o.points.push_back(rotate(q + c.shift, -c.rotation));
-      o.bulges = s->bulges;
-      o.closed = s->closed;
-      obstacles.push_back(std::move(o));
-      shapes.push_back(s);
-    }
-  std::vector<geom::Conflict> found = geom::find_conflicts(c.region, obstacles);
-  geom::locate(found, traj, swept.samples, c.clearance, swept.tolerance);
-  for (geom::Conflict& k : found) {
-    PlanConflict pc;
-    pc.layer = shapes[k.obstacle]->layer;
-    pc.handle = shapes[k.obstacle]->handle;
-    pc.plan_xy = path_origin + c.place + rotate(k.where, c.rotation);
-    pc.conflict = std::move(k);
-    c.conflicts.push_back(std::move(pc));
+  r.plan = t->plan;
+  r.show = t->show;
+  r.pass_through = t->pass_through;
+  if (!a.obstacles.empty()) {
+    r.obstacles = split(a.obstacles);
+  } else {
+    r.obstacles = t->obstacles;
+    r.obstacles_where = t->where;
+    r.obstacles_key = "plan.obstacles";
   }
-  return c;
+  return r;
+}
+
+PlanCheck check_plan(const PlanArgs& a, const io::TemplatePlan* t, const geom::Vec2& path_origin,
+                     const geom::Trajectory& traj, const geom::SweptPath& swept, io::Units units) {
+  return compose::check_plan(plan_request(a, t, units), path_origin, traj, swept);
 }
 
 void write_conflicts(io::JsonWriter& w, const PlanCheck& c, io::Units units) {

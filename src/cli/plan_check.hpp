@@ -1,26 +1,19 @@
 // The plan options shared by analyze, envelope and render: --plan FILE [--plan-units U]
-// --obstacles LAYER[,LAYER] --clearance C --place x,y,rot --strict, and the conflict check they
-// drive (geom/clearance.hpp).
-//
-// Frames. A path point p (metres, the path's local frame) lies in plan coordinates at
-//   P = path origin + place offset + R(place rotation) p
-// (the path origin is the plan origin when the path follows a plan; --place puts a maneuver
-// built at the origin, such as an AASHTO design turn, at its station). Obstacles are mapped into
-// the path frame by the inverse, with the large origins cancelled first, so nothing loses
-// millimetres at state-plane coordinates.
+// --obstacles LAYER[,LAYER] --clearance C --place x,y,rot --strict, merged over a template's
+// [plan] (io/template_file.hpp), and the check they drive (compose/plan_check.hpp).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "geom/clearance.hpp"
+#include "compose/plan_check.hpp"
 #include "geom/swept.hpp"
 #include "geom/trajectory.hpp"
 #include "io/json_writer.hpp"
-#include "io/path_file.hpp"
-#include "io/plan.hpp"
+#include "io/template_file.hpp"
 #include "io/units.hpp"
 
 namespace offtrack::cli {
@@ -28,33 +21,28 @@ namespace offtrack::cli {
 struct PlanArgs {
   std::string plan, plan_units, obstacles, place;
   double clearance = 0;  ///< in the output units as given
+  CLI::Option* clearance_option = nullptr;
   bool strict = false;
 };
 
-void add_plan_options(CLI::App* app, PlanArgs& args);
+/// Declares the plan options; `strict` false leaves --strict to the command (render's also covers
+/// the vehicle's events).
+void add_plan_options(CLI::App* app, PlanArgs& args, bool strict = true);
 
-struct PlanConflict {
-  std::string layer, handle;
-  geom::Conflict conflict;  ///< path frame, metres
-  geom::Vec2 plan_xy;       ///< where, plan coordinates, metres
-};
+using compose::PlanCheck;
+using compose::PlanConflict;
 
-struct PlanCheck {
-  bool active = false;   ///< a plan was given
-  double clearance = 0;  ///< metres
-  double arc_tolerance = 0.001;
-  std::vector<geom::PolygonWithHoles> region;  ///< envelope + clearance, path frame
-  std::vector<PlanConflict> conflicts;
-  io::Plan plan;
-  geom::Vec2 shift{0.0, 0.0};  ///< plan local -> path frame, before the rotation
-  double rotation = 0;         ///< radians
-  geom::Vec2 place{0.0, 0.0};  ///< metres
-};
+/// The command line over the template's [plan] (`from_template` may be null): a plan file,
+/// obstacle layers, clearance and placement each come from the option when given, else from the
+/// template. Lengths of the options are in `units`. Throws io::InputError for bad options.
+compose::PlanRequest plan_request(const PlanArgs& args, const io::TemplatePlan* from_template,
+                                  io::Units units);
 
-/// Runs the check (nothing when no --plan and no --clearance). Throws io::InputError for bad
+/// Runs the check (nothing when no plan and no clearance). Throws io::InputError for bad
 /// options, a bad plan or a missing layer.
-PlanCheck check_plan(const PlanArgs& args, const geom::Vec2& path_origin,
-                     const geom::Trajectory& traj, const geom::SweptPath& swept, io::Units units);
+PlanCheck check_plan(const PlanArgs& args, const io::TemplatePlan* from_template,
+                     const geom::Vec2& path_origin, const geom::Trajectory& traj,
+                     const geom::SweptPath& swept, io::Units units);
 
 /// Writes the "conflicts" key (and "clearance"): a list of {layer, handle, s_from, s_to,
 /// max_intrusion, x, y} in `units`, x and y in plan coordinates.

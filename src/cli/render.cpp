@@ -19,10 +19,12 @@
 #include "cli/checks.hpp"
 #include "cli/commands.hpp"
 #include "cli/data_dir.hpp"
+#include "cli/diagnostics.hpp"
 #include "cli/events.hpp"
 #include "cli/layer_options.hpp"
 #include "cli/options.hpp"
 #include "cli/output.hpp"
+#include "cli/plan_check.hpp"
 #include "compose/sheet.hpp"
 #include "compose/style_file.hpp"
 #include "compose/template_sheet.hpp"
@@ -41,6 +43,7 @@ struct RenderArgs {
   std::vector<std::string> set;  ///< KEY=VALUE title fields
   bool fit = false, strict = false, quiet = false;
   LayerArgs layers;
+  PlanArgs plan;
 };
 
 // `--set KEY=VALUE` for the title block's fields (io::kTitleFields).
@@ -87,7 +90,8 @@ int run(const RenderArgs& a) {
   // Before anything else about the output (its extension, the work): never an input. The atomic
   // writer checks again at the end; this one fails fast, with the clearer message, for
   // `-o TEMPLATE.toml`.
-  for (const std::string& input : {a.file, t.vehicle_file, t.maneuver_file}) {
+  const std::string plan_file = !a.plan.plan.empty() ? a.plan.plan : t.plan ? t.plan->file : "";
+  for (const std::string& input : {a.file, t.vehicle_file, t.maneuver_file, plan_file}) {
     std::error_code ec;
     if (!input.empty() && std::filesystem::equivalent(output, input, ec) && !ec)
       throw io::InputError({}, "-o", fmt::format("refusing to overwrite input file '{}'", input),
@@ -106,6 +110,10 @@ int run(const RenderArgs& a) {
   choices.tolerance = require_envelope_tolerance(a.tolerance);
   choices.version = OFFTRACK_VERSION;
   choices.fields = title_fields(a.set);
+  const bool plan_asked = !a.plan.plan.empty() || t.plan || !a.plan.obstacles.empty() ||
+                          !a.plan.place.empty() ||
+                          (a.plan.clearance_option && a.plan.clearance_option->count() > 0);
+  if (plan_asked) choices.plan = plan_request(a.plan, t.plan ? &*t.plan : nullptr, t.units);
   // A bad page or DPI fails before the work, and so does a job over the work caps.
   if (format == render::Format::png)
     render::validate_dpi(a.dpi, compose::sheet_page(t, choices), "--dpi");
@@ -114,6 +122,10 @@ int run(const RenderArgs& a) {
   const compose::Sheet sheet = compose::build_sheet(t, style, choices);
 
   report_events(sheet.trajectory, t.units);
+  const double to_m = io::metres_per(t.units);
+  for (const auto& c : sheet.check.conflicts)
+    warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
+                     c.conflict.max_intrusion / to_m, io::name(t.units)));
   render::RenderOptions ro = sheet.options;
   ro.dpi = a.dpi;
   ro.creator = fmt::format("offtrack {}", OFFTRACK_VERSION);
@@ -123,7 +135,7 @@ int run(const RenderArgs& a) {
   const std::string bytes =
       render::render_to_memory(sheet.scene, style, sheet.page, sheet.placement, format, ro);
   // The output may not overwrite any of these (checked by the atomic writer).
-  write_output(output, bytes, {a.file, t.vehicle_file, t.maneuver_file, style_path});
+  write_output(output, bytes, {a.file, t.vehicle_file, t.maneuver_file, style_path, plan_file});
   if (!a.quiet && output != "-") {
     std::string numbers;
     if (const auto& arc = sheet.metrics.arc)
@@ -134,7 +146,8 @@ int run(const RenderArgs& a) {
                sheet.page.orientation == render::Orientation::landscape ? "landscape" : "portrait",
                sheet.placement.scale.label(), numbers);
   }
-  return a.strict && !sheet.trajectory.events.empty() ? exit_check_failed : exit_ok;
+  const bool failed = !sheet.trajectory.events.empty() || !sheet.check.conflicts.empty();
+  return a.strict && failed ? exit_check_failed : exit_ok;
 }
 
 Command add_render(CLI::App& parent) {
@@ -158,12 +171,15 @@ Command add_render(CLI::App& parent) {
   app->add_option("--tolerance", args->tolerance,
                   "Swept-envelope error bound, metres at full scale (default 0.005)");
   app->add_flag("--fit", args->fit, "Choose a scale that fits instead of failing");
-  app->add_flag("--strict", args->strict, "Exit 1 if the vehicle cannot make the maneuver");
+  app->add_flag(
+      "--strict", args->strict,
+      "Exit 1 if the vehicle cannot make the maneuver or crosses an obstacle of the plan");
   app->add_option("--set", args->set,
                   "Title-block field KEY=VALUE (project, drawing, date, revision, drawn_by, "
                   "checked_by); repeatable; over the template's [sheet] values");
   app->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_layer_options(app, args->layers);
+  add_plan_options(app, args->plan, false);
   return {app, [args] { return run(*args); }};
 }
 

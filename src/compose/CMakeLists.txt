@@ -7,8 +7,10 @@ set(OFFTRACK_COMPOSE_SOURCES
     figures_figliolini.cpp
     figures_simulated.cpp
     figures_wang.cpp
+    plan_check.cpp
     sheet.cpp
     sheet_furniture.cpp
+    sheet_plan.cpp
     style_file.cpp
     template_sheet.cpp
     vehicle_drawing.cpp

@@ -2,15 +2,22 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "compose/sheet_plan.hpp"
 #include "compose/style_file.hpp"
 #include "compose/template_sheet.hpp"
 #include "geom/solve.hpp"
 
 namespace offtrack::compose {
 namespace {
+
+/// The margin of plan round the maneuver on a sheet with a plan: the larger of these (metres,
+/// fraction of the maneuver's larger side).
+constexpr double kPlanMarginM = 5.0;
+constexpr double kPlanMarginFraction = 0.1;
 
 std::string segment_text(const geom::Segment& seg, io::Units u) {
   const char* dir = seg.direction < 0 ? " (reverse)" : "";
@@ -172,20 +179,52 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   in.angle_marks_deg = t.sheet.angle_marks_deg;
   in.wheel_paths = t.sheet.wheel_paths;
   in.version = choices.version;
+  PlanCheck check;
+  if (choices.plan) {
+    check = check_plan(*choices.plan, t.origin, traj, swept);
+    in.plan = &check;
+  }
   render::Scene scene = template_drawing(in, style);
 
-  const render::Box box = render::world_bounds(scene);
+  render::Box box = render::world_bounds(scene);
+  if (check.active && !check.show.empty() && !box.empty) {
+    // The nearby plan: a margin round the maneuver (the plan itself may be huge).
+    const double margin =
+        std::max(kPlanMarginM, kPlanMarginFraction * std::max(box.width(), box.height()));
+    box.extend(box.min - geom::Vec2(margin, margin));
+    box.extend(box.max + geom::Vec2(margin, margin));
+  }
   const render::PageSetup drawing = drawing_page(page);
   const render::Scale scale = choose_scale(t, choices, box, drawing);
   const render::Placement placement = render::place_centred(box, scale, drawing.drawable());
+  if (check.active && !check.show.empty()) {
+    // The plan clipped to the drawing area (the page less the furniture column).
+    const render::PaperRect area = drawing.drawable();
+    const double k = placement.scale.mm_per_m();
+    auto to_world = [&](double x, double y) -> geom::Vec2 {
+      return placement.world_origin + (geom::Vec2(x, y) - placement.paper_origin) / k;
+    };
+    render::Box clip;
+    clip.extend(to_world(area.x, area.y));
+    clip.extend(to_world(area.x + area.width, area.y + area.height));
+    add_plan_underlay(scene, check, clip);
+  }
   add_sheet_furniture(scene, in, page, placement, style);
 
   render::RenderOptions ro;
   ro.units = t.units;  // DXF model space in the sheet's units
   ro.title = t.title;
   ro.subject = in.maneuver;
-  return Sheet{
-      std::move(traj), std::move(swept), std::move(metrics), std::move(scene), page, placement, ro};
+  Sheet out{std::move(traj),
+            std::move(swept),
+            std::move(metrics),
+            std::move(scene),
+            page,
+            placement,
+            ro,
+            {}};
+  out.check = std::move(check);
+  return out;
 }
 
 }  // namespace offtrack::compose

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "compose/plan_check.hpp"
 #include "geom/metrics.hpp"
 #include "geom/swept.hpp"
 #include "geom/trajectory.hpp"
@@ -32,6 +33,9 @@ struct SheetChoices {
   double tolerance = 0.005;  ///< swept-envelope error bound, metres (validated by the caller)
   std::string version;       ///< the tool's version, for the title block
   std::map<std::string, std::string> fields;  ///< title fields (`--set`), over the template's
+  /// A base plan to draw under the maneuver and check it against (the command line merged over
+  /// the template's [plan]: cli/plan_check.hpp); none: no plan, no clearance.
+  std::optional<PlanRequest> plan;
 };
 
 /// A composed sheet and the results it shows.
@@ -43,6 +47,7 @@ struct Sheet {
   render::PageSetup page;
   render::Placement placement;
   render::RenderOptions options;  ///< title, subject, DXF units (the caller adds dpi, date)
+  PlanCheck check;                ///< the plan check (inactive without a plan)
 };
 
 /// The style a template asks for: the command line's `choice` over the template's `[sheet] style`,

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "compose/sheet_plan.hpp"
 #include "compose/vehicle_drawing.hpp"
 #include "geom/convex_overlap.hpp"
 #include "geom/swept.hpp"
@@ -175,6 +176,10 @@ Scene template_drawing(const SheetInput& in, const Style& style) {
     add_vehicle_outline(vehicles, in.trajectory->vehicle(), in.trajectory->at(s));
 
   add_radii(scene, in);
+  if (in.plan) {
+    move_to_plan(scene, in.plan->to_plan);
+    add_plan_results(scene, *in.plan, in.units);
+  }
   Box box = world_bounds(scene);
   add_grid(scene, style, box);
   return scene;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "compose/plan_check.hpp"
 #include "geom/metrics.hpp"
 #include "geom/swept.hpp"
 #include "geom/trajectory.hpp"
@@ -36,10 +37,11 @@ struct SheetInput {
   std::string exit_note;  ///< how the exit straight was chosen ("" if not a design turn)
   std::map<std::string, std::string> fields;  ///< title fields: project, drawing, date, ...
   io::Units units = io::Units::m;             ///< units of every label
-  std::vector<double> outline_s;  ///< lead-path arc lengths (m) at which to draw the vehicle
-  double angle_marks_deg = 30;    ///< radial marks on the arc every so many degrees
-  bool wheel_paths = false;       ///< draw every wheel's path too
-  std::string version;            ///< the tool's version, for the title block
+  std::vector<double> outline_s;    ///< lead-path arc lengths (m) at which to draw the vehicle
+  double angle_marks_deg = 30;      ///< radial marks on the arc every so many degrees
+  bool wheel_paths = false;         ///< draw every wheel's path too
+  std::string version;              ///< the tool's version, for the title block
+  const PlanCheck* plan = nullptr;  ///< a base plan and its conflicts, or a clearance alone
 };
 
 /// The world-space part of the sheet (metres).

@@ -1,6 +1,7 @@
 // Turning-template definitions. See template_file.hpp.
 #include "io/template_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr double min_outline_spacing = 0.01;  ///< metres
 constexpr double max_outlines = 1000;
+constexpr limits::Range kClearance{1e-3, 100.0};  ///< [plan] clearance (m; 0 also allowed)
 
 std::string resolve(const std::string& base_file, const std::string& relative) {
   const fs::path rel(relative);
@@ -94,6 +96,47 @@ SheetOptions read_sheet(const Table& t, double to_m) {
   return s;
 }
 
+// A layer named in `[plan]` must exist: say which do, and the nearest.
+void check_layer(const Plan& plan, const Table::StringItem& item) {
+  if (std::find(plan.layers.begin(), plan.layers.end(), item.value) != plan.layers.end()) return;
+  std::string list;
+  for (const std::string& l : plan.layers) list += (list.empty() ? "" : ", ") + l;
+  const std::string near = closest_match(item.value, plan.layers);
+  throw InputError(item.where, item.key,
+                   fmt::format("plan '{}' has no lines on layer '{}'{}", plan.file, item.value,
+                               near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)),
+                   fmt::format("the layers with lines, arcs or circles are: {}", list));
+}
+
+TemplatePlan read_plan_table(const Table& t, double to_m) {
+  t.only({"file", "units", "show", "obstacles", "clearance", "placement", "pass_through"});
+  TemplatePlan p;
+  p.file = existing_file(t, "file");
+  p.where = t.location("file");
+  std::optional<std::string> units;
+  if (t.has("units")) units = t.choice("units", {"m", "mm", "cm", "ft", "in", "us_ft"});
+  p.plan = read_plan(p.file, units, p.where);
+  for (auto [key, list] : {std::pair{"show", &p.show}, std::pair{"obstacles", &p.obstacles}}) {
+    if (!t.has(key)) continue;
+    for (const Table::StringItem& item : t.strings(key)) {
+      check_layer(p.plan, item);
+      list->push_back(item.value);
+    }
+  }
+  if (t.has("clearance"))
+    p.clearance = t.number("clearance") == 0 ? 0.0 : t.length("clearance", to_m, kClearance);
+  if (t.has("placement")) {
+    const Table pl = t.table("placement");
+    pl.only({"x", "y", "rotation_deg"});
+    p.place = geom::Vec2(pl.offset("x", to_m, limits::max_coordinate),
+                         pl.offset("y", to_m, limits::max_coordinate));
+    p.rotation =
+        geom::rad(pl.has("rotation_deg") ? pl.in_range("rotation_deg", -360.0, 360.0) : 0.0);
+  }
+  p.pass_through = t.optional_boolean("pass_through").value_or(false);
+  return p;
+}
+
 }  // namespace
 
 TemplateFile read_template(const std::string& path) {
@@ -105,7 +148,7 @@ TemplateFile read_template(const std::string& path) {
   if (root.has("segment") && !root.has("maneuver"))
     throw root.error("segment", "this is a path file, not a template",
                      "a template names its path: maneuver = \"FILE.toml\"");
-  root.only({"title", "units", "vehicle", "maneuver", "design_turn", "sheet"});
+  root.only({"title", "units", "vehicle", "maneuver", "design_turn", "sheet", "plan"});
   TemplateFile out;
   out.file = path;
   out.title = root.string("title");
@@ -126,6 +169,8 @@ TemplateFile read_template(const std::string& path) {
     resolve(pf, out.vehicle, out.maneuver_file);
     out.path = std::move(pf.path);
     out.unit_headings = std::move(pf.unit_headings);
+    out.origin = pf.origin;
+    out.notes = std::move(pf.notes);
   } else {
     const Table turn = root.table("design_turn");
     const geom::DesignTurnSpec spec = read_design_turn(turn, to_m, out.vehicle.vehicle);
@@ -169,6 +214,7 @@ TemplateFile read_template(const std::string& path) {
                                       out.path.length() / max_outlines / to_m, name(out.units)));
     }
   }
+  if (root.has("plan")) out.plan = read_plan_table(root.table("plan"), to_m);
   return out;
 }
 

@@ -22,6 +22,17 @@
 //     outline_spacing > 0         other maneuvers: outlines every so much lead travel (units)
 //     angle_marks_deg > 0         radial marks on the arc (default 30)
 //     wheel_paths = true|false    draw every wheel's path, not only the standard three
+//   [plan]                        optional: a base plan to draw under the maneuver and check it
+//                                 against (the command line's --plan ... override these keys)
+//     file = "FILE"               required: DXF or GeoJSON (io/plan.hpp), relative to this file
+//     units = "m" | "mm" | ...    the plan's unit when the file does not say (plan_units())
+//     show = [LAYER, ...]         layers drawn thin and grey under the drawing (default: none)
+//     obstacles = [LAYER, ...]    layers the envelope plus clearance must not cross (default: none)
+//     clearance >= 0              added round the swept envelope, template units (default 0)
+//     placement = { x, y, rotation_deg }   where the maneuver's origin lies in plan coordinates
+//                                 (template units, degrees CCW); for a maneuver built at the
+//                                 origin, such as a [design_turn] (default: 0, 0, 0)
+//     pass_through = true|false   DXF output: copy the plan's own layers unchanged (default false)
 #pragma once
 
 #include <map>
@@ -31,6 +42,7 @@
 #include "geom/design_turn.hpp"
 #include "geom/path.hpp"
 #include "io/error.hpp"
+#include "io/plan.hpp"
 #include "io/vehicle_file.hpp"
 
 namespace offtrack::io {
@@ -57,6 +69,19 @@ struct SheetOptions {
   bool wheel_paths = false;
 };
 
+/// A template's `[plan]` (lengths in metres, angles in radians). Every layer named exists in the
+/// plan (checked when read, at the element that names it).
+struct TemplatePlan {
+  std::string file;  ///< resolved path
+  Location where;    ///< the `plan.file` key
+  Plan plan;
+  std::vector<std::string> show, obstacles;
+  double clearance = 0;        ///< metres
+  geom::Vec2 place{0.0, 0.0};  ///< metres
+  double rotation = 0;         ///< radians CCW
+  bool pass_through = false;
+};
+
 struct TemplateFile {
   std::string file;  ///< the template's path as given
   std::string title;
@@ -69,6 +94,9 @@ struct TemplateFile {
   std::optional<geom::DesignTurn> design_turn;  ///< SI: the turn as built (CTR, design
                                                 ///< radius, exit length and rule)
   SheetOptions sheet;
+  geom::Vec2 origin{0.0, 0.0};     ///< metres: plan coordinates of the path's local (0, 0)
+  std::vector<std::string> notes;  ///< changes made to a drawn path (fillets, transitions)
+  std::optional<TemplatePlan> plan;
 };
 
 /// Throws InputError (file, line, column, key) for anything wrong, including a missing vehicle or

@@ -225,6 +225,24 @@ std::vector<double> Table::numbers(std::string_view key) const {
   missing(*this, key);
 }
 
+std::vector<Table::StringItem> Table::strings(std::string_view key) const {
+  const toml::node* n = node(key);
+  if (!n) missing(*this, key);
+  const auto* arr = n->as_array();
+  if (!arr) wrong_type(*this, key, *n, "an array of strings");
+  std::vector<StringItem> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& element = *arr->get(i);
+    const Location where = location_of(doc_->file, element.source());
+    const std::string at = fmt::format("{}[{}]", path_of(key), i + 1);
+    const auto* s = element.as_string();
+    if (!s)
+      throw InputError(where, at, fmt::format("expected a string, got {}", type_name(element)));
+    out.push_back({s->get(), where, at});
+  }
+  return out;
+}
+
 std::vector<Table> Table::array_of_tables(std::string_view key) const {
   const toml::node* n = node(key);
   if (!n) missing(*this, key);

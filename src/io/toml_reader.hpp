@@ -44,6 +44,14 @@ class Table {
   std::vector<double> numbers(std::string_view key) const;
   /// An array of arrays of finite numbers (e.g. points = [[x, y], ...]).
   std::vector<std::vector<double>> number_rows(std::string_view key) const;
+  /// An array of strings (e.g. show = ["KERB", "ISLAND"]), each with its own location and
+  /// dotted key ("plan.show[2]") for messages about one element.
+  struct StringItem {
+    std::string value;
+    Location where;
+    std::string key;
+  };
+  std::vector<StringItem> strings(std::string_view key) const;
 
   // Optional values (nullopt when absent; wrong type still throws).
   std::optional<std::string> optional_string(std::string_view key) const;

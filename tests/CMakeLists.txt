@@ -56,7 +56,7 @@ offtrack_add_test_suite(validation
   LIBS offtrack::io fmt::fmt)
 offtrack_add_test_suite(cli
   SOURCES analyze_test.cpp bad_input_test.cpp bicycle_test.cpp corner_test.cpp curvature_test.cpp
-          envelope_test.cpp plan_test.cpp render_test.cpp signals_test.cpp steady_test.cpp
+          envelope_test.cpp plan_template_test.cpp plan_test.cpp render_test.cpp signals_test.cpp steady_test.cpp
           trace_test.cpp
   LIBS offtrack::io offtrack::geom fmt::fmt)
 offtrack_add_test_suite(render
@@ -73,7 +73,7 @@ endif()
 
 # The gallery: every template sheet renders to exactly the committed PNG (byte for byte).
 file(GLOB OFFTRACK_GALLERY_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml
-     ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml)
+     ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml ${PROJECT_SOURCE_DIR}/templates/plan/*.toml)
 foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
   get_filename_component(dir ${template} DIRECTORY)
   get_filename_component(group ${dir} NAME)
@@ -120,7 +120,7 @@ if(TARGET offtrack)
   target_link_libraries(collision_measure PRIVATE PkgConfig::CAIRO offtrack_warnings)
   file(GLOB OFFTRACK_COLLISION_TEMPLATES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml
-       ${CMAKE_CURRENT_SOURCE_DIR}/data/templates/*.toml)
+       ${PROJECT_SOURCE_DIR}/templates/plan/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/templates/*.toml)
   foreach(template ${OFFTRACK_COLLISION_TEMPLATES})
     get_filename_component(dir ${template} DIRECTORY)
     get_filename_component(group ${dir} NAME)

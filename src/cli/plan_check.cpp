@@ -20,7 +20,7 @@ void add_plan_options(CLI::App* app, PlanArgs& a, bool strict) {
       app->add_option("--clearance", a.clearance,
                       "clearance added round the swept envelope, in the output units (default 0)");
   app->add_option("--place", a.place,
-                  "x,y,rotation_deg: where the maneuver's origin lies in plan coordinates");
+                  "x,y,rotation_deg: where the maneuver's origin lies in plan coordinates (plan units)");
   if (strict) app->add_flag("--strict", a.strict, "exit 1 when there is any conflict");
 }
 
@@ -62,7 +62,7 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
       throw io::InputError({}, "--place",
                            fmt::format("expected x,y,rotation_deg (got {})", a.place),
                            "e.g. --place 612040.5,4810220.0,90");
-    r.place = geom::Vec2(v[0] * to_m, v[1] * to_m);
+    r.place = geom::Vec2(v[0], v[1]);  // plan units (output units without a plan), below
     r.rotation = geom::rad(v[2]);
   } else if (t) {
     r.place = t->place;
@@ -72,10 +72,12 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
     r.plan = io::read_plan(
         a.plan, a.plan_units.empty() ? std::nullopt : std::optional<std::string>(a.plan_units),
         io::Location{a.plan, 0, 0});
+    if (!a.place.empty()) r.place *= r.plan->metres_per_unit;
     r.obstacles = split(a.obstacles);
     r.show = r.obstacles;  // a plan from the command line: its obstacles are what is shown
     return r;
   }
+  if (!a.place.empty()) r.place *= t ? t->plan.metres_per_unit : to_m;
   if (!a.plan_units.empty())
     throw io::InputError({}, "--plan-units", "needs --plan", "give the plan file with --plan");
   if (!t) {

@@ -34,7 +34,8 @@ using compose::PlanConflict;
 
 /// The command line over the template's [plan] (`from_template` may be null): a plan file,
 /// obstacle layers, clearance and placement each come from the option when given, else from the
-/// template. Lengths of the options are in `units`. Throws io::InputError for bad options.
+/// template. --clearance is in `units`; --place in the plan's units (plan coordinates), or in
+/// `units` without a plan. Throws io::InputError for bad options.
 compose::PlanRequest plan_request(const PlanArgs& args, const io::TemplatePlan* from_template,
                                   io::Units units);
 

@@ -2,6 +2,7 @@
 // template_sheet.hpp. Coordinates are mm from the page's bottom-left corner, y up.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -146,6 +147,56 @@ std::vector<std::string> key_numbers(const SheetInput& in) {
   return out;
 }
 
+// The plan check's verdict for the title block: "Plan FILE: fits (clearance 0.50 m)" or
+// "Plan FILE: 2 conflicts (clearance 0.50 m), greatest 0.43 m past KERB".
+std::vector<std::string> plan_lines(const SheetInput& in) {
+  std::vector<std::string> out;
+  if (!in.plan) return out;
+  const PlanCheck& c = *in.plan;
+  const std::string clearance = "clearance " + format_length(c.clearance, in.units);
+  if (!c.active) {
+    if (c.clearance > 0) out.push_back("Clearance line: " + clearance);
+    return out;
+  }
+  const std::string file = std::filesystem::path(c.plan.file).filename().string();
+  if (c.conflicts.empty()) {
+    out.push_back(fmt::format("Plan {}: fits ({})", file, clearance));
+    return out;
+  }
+  const PlanConflict* worst = &c.conflicts.front();
+  for (const PlanConflict& k : c.conflicts)
+    if (k.conflict.max_intrusion > worst->conflict.max_intrusion) worst = &k;
+  out.push_back(fmt::format("Plan {}: {} conflict{} ({}), greatest {} past {}", file,
+                            c.conflicts.size(), c.conflicts.size() == 1 ? "" : "s", clearance,
+                            format_length(worst->conflict.max_intrusion, in.units), worst->layer));
+  return out;
+}
+
+struct LegendEntry {
+  std::string role, label;
+};
+
+// The legend's rows, top down: the paths drawn, and with a plan its lines.
+std::vector<LegendEntry> legend_entries(const SheetInput& in) {
+  std::vector<LegendEntry> out = {{"front_overhang_path", "Front overhang (outer front corner)"},
+                                  {"outer_front_wheel_path", "Outer front wheel"},
+                                  {"inner_rear_wheel_path", "Inner rear wheel"},
+                                  {"lead_path", "Front axle centre (CTR)"},
+                                  {"envelope_fill", "Swept path"},
+                                  {"vehicle_outline", "Vehicle at start, end, steps"}};
+  if (!in.plan) return out;
+  const PlanCheck& c = *in.plan;
+  if (c.clearance > 0)
+    out.push_back({"clearance_line", "Clearance " + format_length(c.clearance, in.units)});
+  if (!c.conflicts.empty()) out.push_back({"conflict", "Conflict, greatest intrusion"});
+  if (c.active && !c.show.empty()) {
+    std::string layers;
+    for (const std::string& l : c.show) layers += (layers.empty() ? "" : ", ") + l;
+    out.push_back({"plan_lines", "Plan: " + layers});
+  }
+  return out;
+}
+
 }  // namespace
 
 void add_sheet_furniture(Scene& scene, const SheetInput& in, const PageSetup& page,
@@ -191,6 +242,11 @@ void add_sheet_furniture(Scene& scene, const SheetInput& in, const PageSetup& pa
     first = false;
   }
   if (!in.exit_note.empty()) add_wrapped(in.exit_note, "title_block");
+  first = true;
+  for (const std::string& line : plan_lines(in)) {
+    add_wrapped(line, "title_block", first);
+    first = false;
+  }
   add_wrapped(fmt::format("Scale {}; lengths in {}", pl.scale.label(), io::name(u)), "title_block",
               true);
   add_wrapped(fmt::format("Paper {} {}", page.paper.name,
@@ -254,11 +310,12 @@ void add_sheet_furniture(Scene& scene, const SheetInput& in, const PageSetup& pa
       for (auto& l : wrap(event_line(e, v, u), inner, warning_pt)) warning_lines.push_back(l);
   }
   const double row_h = std::max(4.5, line_height(style, "legend") + 1.2);
-  constexpr std::size_t kLegendRows = 6;
+  const std::vector<LegendEntry> entries = legend_entries(in);
+  const std::size_t legend_rows = entries.size();
   constexpr double kBarsHeight = 4 + 11 + 9;  // both scale bars, mm
   constexpr double kSketchHeight = 46 + 2 * kPad;
   auto warning_height = [&](std::size_t n) { return n ? 2 * kPad + warning_lh * n + 2 : 0.0; };
-  double room = area.y + area.height - ytop - kBarsHeight - 1 - row_h * kLegendRows;
+  double room = area.y + area.height - ytop - kBarsHeight - 1 - row_h * legend_rows;
   // The sketch gives way to the warning; a warning longer than the column is cut, and says so
   // (the command prints every event).
   const bool sketch = room - warning_height(warning_lines.size()) >= kSketchHeight;
@@ -291,22 +348,18 @@ void add_sheet_furniture(Scene& scene, const SheetInput& in, const PageSetup& pa
 
   // ---- legend: the paths drawn ----
   Layer& legend = scene.layer("legend", Space::paper);
-  const std::pair<const char*, const char*> entries[] = {
-      {"front_overhang_path", "Front overhang (outer front corner)"},
-      {"outer_front_wheel_path", "Outer front wheel"},
-      {"inner_rear_wheel_path", "Inner rear wheel"},
-      {"lead_path", "Front axle centre (CTR)"},
-      {"envelope_fill", "Swept path"},
-      {"vehicle_outline", "Vehicle at start, end, steps"}};
   double yl = yb + 1 + row_h * (std::size(entries) - 1);
   for (const auto& [role, label] : entries) {
     // Samples 16 mm long: at least one period of every dash pattern of the shipped styles.
     const Vec2 a(x0 + kPad, yl), b(x0 + kPad + 16, yl);
-    if (std::string(role) == "envelope_fill" || std::string(role) == "vehicle_outline") {
+    if (role == "envelope_fill" || role == "vehicle_outline" || role == "conflict") {
       const Ring r = box_ring(a.x(), a.y() - 1.5, 16, 3);
-      if (std::string(role) == "envelope_fill") {
+      if (role == "envelope_fill") {
         legend.add(Polygon{{r}}, role);
         legend.add(Polygon{{r}}, "envelope_outline");
+      } else if (role == "conflict") {
+        legend.add(Polygon{{r}}, "conflict_hatch");
+        legend.add(Polyline{r, true}, role);
       } else {
         legend.add(Polyline{r, true}, role);
       }

@@ -230,7 +230,12 @@ void add_plan_results(Scene& scene, const PlanCheck& c, io::Units units) {
     if (area.size() >= 3) {
       Ring moved;
       for (const Vec2& q : area) moved.push_back(to(q));
-      l.add(Polygon{{moved}}, "conflict");
+      // The hatch is light and no obstacle to the label placer: the label may sit on it, clear
+      // of the outline.
+      Item hatch{Polygon{{moved}}, "conflict_hatch"};
+      hatch.obstacle = false;
+      l.items.push_back(std::move(hatch));
+      l.add(Polyline{moved, true}, "conflict");
     }
     std::vector<Vec2> run;
     for (const Vec2& q : k.conflict.run) run.push_back(to(q));

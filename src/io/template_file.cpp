@@ -128,8 +128,9 @@ TemplatePlan read_plan_table(const Table& t, double to_m) {
   if (t.has("placement")) {
     const Table pl = t.table("placement");
     pl.only({"x", "y", "rotation_deg"});
-    p.place = geom::Vec2(pl.offset("x", to_m, limits::max_coordinate),
-                         pl.offset("y", to_m, limits::max_coordinate));
+    const double k = p.plan.metres_per_unit;  // plan coordinates: the plan's units
+    p.place = geom::Vec2(pl.offset("x", k, limits::max_coordinate),
+                         pl.offset("y", k, limits::max_coordinate));
     p.rotation =
         geom::rad(pl.has("rotation_deg") ? pl.in_range("rotation_deg", -360.0, 360.0) : 0.0);
   }

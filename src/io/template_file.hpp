@@ -30,7 +30,7 @@
 //     obstacles = [LAYER, ...]    layers the envelope plus clearance must not cross (default: none)
 //     clearance >= 0              added round the swept envelope, template units (default 0)
 //     placement = { x, y, rotation_deg }   where the maneuver's origin lies in plan coordinates
-//                                 (template units, degrees CCW); for a maneuver built at the
+//                                 (the plan's units, degrees CCW); for a maneuver built at the
 //                                 origin, such as a [design_turn] (default: 0, 0, 0)
 //     pass_through = true|false   DXF output: copy the plan's own layers unchanged (default false)
 #pragma once

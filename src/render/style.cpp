@@ -18,7 +18,7 @@ const std::vector<std::string>& known_roles() {
       "lead_path", "centreline", "radii_dimensions", "angle_marks", "turn_centre", "grid",
       "title_block", "title_text", "scale_bar", "legend", "warning",
       // a base plan under a template: its lines, the clearance line, conflicts and their labels
-      "plan_lines", "clearance_line", "conflict", "conflict_label",
+      "plan_lines", "clearance_line", "conflict", "conflict_hatch", "conflict_label",
       // paper-style figures
       "axes", "tick_labels", "curve", "curve_dashed", "evolute", "circle", "point_label", "caption",
       "plot_path", "plot_body", "plot_axle_line", "plot_curve_3", "plot_curve_4", "plot_guide",

@@ -13,7 +13,9 @@ exercised. Layers:
   BAY         a loading bay west of the intersection, and BAY_PATH the drawn path of the
               semitrailer's rear axle backing into it (with spirals, for the on-axle tractor);
   ANNO        a text (ignored by the reader).
-Usage: make_intersection.py OUT.dxf RADIUS
+Usage: make_intersection.py OUT.dxf RADIUS [LEG]
+  LEG: how far the centreline runs out from the intersection's centre (m, default 90); the
+  shipped example templates/plan/intersection.dxf is drawn with RADIUS 12 and LEG 40.
 """
 import math
 import sys
@@ -30,7 +32,10 @@ def P(x, y):
     return (X0 + x, Y0 + y)
 
 
-def main(out, radius):
+def main(out, radius, leg=90.0):
+    # Fixed creation dates and GUIDs: the same drawing gives the same bytes (the example plan is
+    # checked in under templates/plan/).
+    ezdxf.options.write_fixed_meta_data_for_testing = True
     doc = ezdxf.new("R2010", setup=False)
     doc.header["$INSUNITS"] = 6  # metres
     doc.header["$HANDSEED"] = "100"
@@ -39,8 +44,8 @@ def main(out, radius):
         doc.layers.add(name)
     # Centreline: approach, then the exit drawn northwards, then the arc (counter-clockwise).
     c = (-LANE - RC, -LANE - RC)
-    msp.add_line(P(-90, -LANE), P(c[0], -LANE), dxfattribs={"layer": "CENTRELINE"})
-    msp.add_line(P(-LANE, -90), P(-LANE, c[1]), dxfattribs={"layer": "CENTRELINE"})
+    msp.add_line(P(-leg, -LANE), P(c[0], -LANE), dxfattribs={"layer": "CENTRELINE"})
+    msp.add_line(P(-LANE, -leg), P(-LANE, c[1]), dxfattribs={"layer": "CENTRELINE"})
     msp.add_arc(P(*c), RC, 0, 90, dxfattribs={"layer": "CENTRELINE"})
     # Kerb returns: (sx, sy) the quadrant.
     R = radius
@@ -84,4 +89,4 @@ def main(out, radius):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], float(sys.argv[2]))
+    main(sys.argv[1], float(sys.argv[2]), *(float(a) for a in sys.argv[3:4]))

@@ -1,0 +1,98 @@
+// A template's [plan] (issue "the vehicle in the plan"): the shipped example
+// templates/plan/wb-67-intersection.toml checked by analyze, envelope and render from the template
+// alone; its conflicts against an independent shapely computation (check_conflicts.py, same bound
+// as plan_test.cpp: 3 mm); render --strict exits 1 on a conflict; the command line overrides the
+// template; a design turn built at the origin is moved by --place, in DXF output too.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "run.hpp"
+
+using namespace offtrack::test;
+
+namespace {
+
+const std::string kTemplate = "templates/plan/wb-67-intersection.toml";
+
+std::string ezdxf_python() {
+  for (const char* py : {"python3", "/usr/bin/python3"}) {
+    const std::string cmd = std::string(py) + " -c 'import ezdxf, shapely' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return py;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("cli.plan_template.conflicts_match_shapely", "[cli]") {
+  TempDir tmp;
+  const std::string py = ezdxf_python();
+  INFO("the plan tests need python3-ezdxf and python3-shapely");
+  REQUIRE(!py.empty());
+  const std::string t = source_file(kTemplate);
+  REQUIRE(run(tmp, {"analyze", t, "--json", "-o", tmp.path("a.json")}).code == 0);
+  REQUIRE(run(tmp, {"envelope", t, "-o", tmp.path("e.geojson")}).code == 0);
+  const std::string json = slurp(tmp.path("a.json"));
+  CHECK(json.find("\"handle\": \"38\"") != std::string::npos);  // the south-west return
+  CHECK(json.find("\"clearance\": 0.5") != std::string::npos);
+  const std::string cmd =
+      py + " " + shell_quote(source_file("tests/data/plan/check_conflicts.py")) + " " +
+      shell_quote(tmp.path("e.geojson")) + " " + shell_quote(tmp.path("a.json")) + " " +
+      shell_quote(source_file("templates/plan/intersection.dxf")) + " KERB,ISLAND 0.5 0.003 > " +
+      shell_quote(tmp.path("check.txt"));
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("check.txt")));
+  CHECK(status == 0);
+}
+
+TEST_CASE("cli.plan_template.render_strict_and_overrides", "[cli]") {
+  TempDir tmp;
+  const std::string t = source_file(kTemplate);
+  RunResult r = run(tmp, {"render", t, "-o", tmp.path("s.pdf"), "--strict"});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("conflict: layer KERB entity 38") != std::string::npos);
+  // The command line's obstacles replace the template's: the island alone is clear.
+  r = run(tmp, {"render", t, "-o", tmp.path("s.pdf"), "--strict", "--obstacles", "ISLAND"});
+  CHECK(r.code == 0);
+  // analyze reads the template's plan too, and its clearance unless given.
+  r = run(tmp, {"analyze", t, "--clearance", "0"});
+  CHECK(r.code == 0);
+  CHECK(r.out.find("1 conflict (clearance 0.000 m)") != std::string::npos);
+}
+
+TEST_CASE("cli.plan_template.design_turn_placed_in_dxf", "[cli]") {
+  TempDir tmp;
+  const std::string py = ezdxf_python();
+  REQUIRE(!py.empty());
+  // A metric design turn built at the origin, placed at a state-plane station, rotated 90 deg.
+  tmp.write("t.toml", "title = \"t\"\nunits = \"m\"\nvehicle = \"" +
+                          source_file("templates/vehicles/su-30.toml") +
+                          "\"\n[design_turn]\nctr = 12.8\nangle_deg = 90\n[plan]\nfile = \"" +
+                          source_file("templates/plan/intersection.dxf") +
+                          "\"\nshow = [\"KERB\"]\nplacement = { x = 612000, y = 4810000, "
+                          "rotation_deg = 90 }\n");
+  REQUIRE(run(tmp, {"render", tmp.path("t.toml"), "-o", tmp.path("t.dxf"), "--fit"}).code == 0);
+  // The envelope lies round the station; the plan layer is there with its own name.
+  tmp.write("check.py", R"(import sys, ezdxf
+doc = ezdxf.readfile(sys.argv[1])
+msp = doc.modelspace()
+assert any(e.dxf.layer == "plan-KERB" for e in msp), "no plan-KERB layer"
+xs, ys = [], []
+for e in msp.query("LWPOLYLINE[layer=='envelope']"):
+    for x, y in e.get_points("xy"):
+        xs.append(x); ys.append(y)
+assert xs, "no envelope"
+# Built heading north from the origin, turned 90 deg: it starts at the station heading west and
+# turns left, to the south; the body (9.1 m, 7.9 m behind the front axle) starts east of it.
+assert 611960 < min(xs) and 612005 < max(xs) < 612010, (min(xs), max(xs))
+assert 4809950 < min(ys) and 4810000 < max(ys) < 4810005, (min(ys), max(ys))
+print("ok")
+)");
+  const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +
+                          shell_quote(tmp.path("t.dxf")) + " > " +
+                          shell_quote(tmp.path("out.txt")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("out.txt")));
+  CHECK(status == 0);
+}

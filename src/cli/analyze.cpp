@@ -52,6 +52,15 @@ std::vector<double> scaled(const std::vector<double>& xs, double factor) {
   return out;
 }
 
+/// A further run of a template ([[run]]), solved and measured like the main one.
+struct RunReport {
+  const io::TemplateRun* run;
+  geom::Trajectory traj;
+  geom::SweptPath swept;
+  geom::Metrics m;
+  PlanCheck check;
+};
+
 struct Result {
   const AnalyzeOptions& o;
   const ManeuverInput& in;
@@ -63,7 +72,50 @@ struct Result {
   const PlanCheck& check;
   const std::vector<std::string>& path_notes;
   geom::Vec2 origin;  ///< metres: plan coordinates of the path frame's origin
+  const std::vector<RunReport>& runs;
 };
+
+// "runs": one object per [[run]] (only for a template that has them, so other output is as before).
+void write_runs(io::JsonWriter& w, const Result& r) {
+  if (r.runs.empty()) return;
+  const double to_m = io::metres_per(r.units);
+  w.key("runs");
+  w.begin_array();
+  for (const RunReport& k : r.runs) {
+    w.begin_object();
+    w.key("name");
+    w.value(k.run->name);
+    w.key("style");
+    w.value(k.run->style);
+    w.key("vehicle");
+    w.value(k.run->vehicle_file);
+    w.key("path");
+    w.value(k.run->maneuver_file.empty() ? r.in.path_name : k.run->maneuver_file);
+    w.key("length");
+    w.value(k.traj.length() / to_m);
+    w.key("swept_area");
+    w.value(k.m.swept_area / (to_m * to_m));
+    w.key("max_swept_width");
+    w.value(k.m.max_swept_width / to_m);
+    w.key("max_offtracking");
+    w.array(scaled(k.m.max_offtracking, 1.0 / to_m));
+    w.key("max_steer_deg");
+    w.value(geom::deg(k.m.max_steer));
+    if (k.m.arc) {
+      w.key("ctr");
+      w.value(k.m.arc->ctr / to_m);
+      w.key("min_inside_radius");
+      w.value(k.m.arc->min_inside_radius / to_m);
+    }
+    w.key("events");
+    w.begin_array();
+    for (const auto& e : k.traj.events) write_event(w, e, k.traj.vehicle(), to_m);
+    w.end_array();
+    write_conflicts(w, k.check, r.units);
+    w.end_object();
+  }
+  w.end_array();
+}
 
 void write_json(std::ostream& os, const Result& r) {
   const double to_m = io::metres_per(r.units);
@@ -156,6 +208,7 @@ void write_json(std::ostream& os, const Result& r) {
   for (const auto& e : r.traj.events) write_event(w, e, v, to_m);
   w.end_array();
   write_conflicts(w, r.check, r.units);
+  write_runs(w, r);
   w.key("notes");
   std::vector<std::string> notes = r.path_notes;
   notes.insert(notes.end(), r.traj.notes.begin(), r.traj.notes.end());
@@ -215,6 +268,18 @@ void write_table(std::ostream& os, const Result& r) {
   os << fmt::format("\nevents: {}\n", r.traj.events.empty() ? "none" : "");
   for (const auto& e : r.traj.events) os << "  " << geom::describe(e, v) << "\n";
   os << describe_conflicts(r.check, r.units);
+  for (const RunReport& k : r.runs) {
+    os << fmt::format("\nrun {} ({}): vehicle {}, path {}\n", k.run->name, k.run->style,
+                      k.traj.vehicle().name,
+                      k.run->maneuver_file.empty() ? r.in.path_name : k.run->maneuver_file);
+    line("  swept area", fixed(k.m.swept_area / (to_m * to_m), 3) + " " + u + "^2");
+    line("  max swept width (normal)", len(k.m.max_swept_width));
+    if (!k.m.max_offtracking.empty())
+      line("  max offtracking, last unit", len(k.m.max_offtracking.back()));
+    line("  max steer", fmt::format("{:.2f} deg", geom::deg(k.m.max_steer)));
+    for (const auto& e : k.traj.events) os << "  " << geom::describe(e, k.traj.vehicle()) << "\n";
+    os << describe_conflicts(k.check, r.units);
+  }
   for (const auto& n : r.path_notes) os << "note: " << n << "\n";
   os << fmt::format(
       "\n(lengths to 0.001 {0}, angles to 0.01 deg; envelope tolerance {1}, metrics sampled every "
@@ -252,13 +317,31 @@ int run(const AnalyzeOptions& o) {
   for (const auto& c : check.conflicts)
     warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
                      c.conflict.max_intrusion / to_m, io::name(units)));
-  const Result r{o, in, traj, swept, m, units, step_m, check, in.notes, in.origin};
+  std::vector<RunReport> runs;
+  for (const io::TemplateRun& run : in.runs) {
+    check_job(run.vehicle.vehicle, run.path, geom::SolveOptions{}.tolerance, "", tolerance,
+              "--tolerance");
+    geom::SolveOptions rso;
+    rso.initial_headings = run.unit_headings;
+    geom::Trajectory rt = geom::solve(run.vehicle.vehicle, run.path, rso);
+    report_events(rt, units);
+    geom::SweptPath rs = geom::sweep(rt, sw);
+    geom::Metrics rm = geom::analyze(rt, rs, step_m);
+    PlanCheck rc = check_plan(o.plan, in.plan ? &*in.plan : nullptr, run.origin, rt, rs, units);
+    for (const auto& c : rc.conflicts)
+      warn(fmt::format("conflict ({}): layer {} entity {}: {:.3f} {} past the line", run.name,
+                       c.layer, c.handle, c.conflict.max_intrusion / to_m, io::name(units)));
+    runs.push_back(RunReport{&run, std::move(rt), std::move(rs), std::move(rm), std::move(rc)});
+  }
+  const Result r{o, in, traj, swept, m, units, step_m, check, in.notes, in.origin, runs};
   if (o.json)
     write_json(out.stream(), r);
   else
     write_table(out.stream(), r);
   out.commit();
-  return o.plan.strict && !check.conflicts.empty() ? exit_check_failed : exit_ok;
+  bool conflict = !check.conflicts.empty();
+  for (const RunReport& k : runs) conflict = conflict || !k.check.conflicts.empty();
+  return o.plan.strict && conflict ? exit_check_failed : exit_ok;
 }
 
 Command add_analyze(CLI::App& parent) {

@@ -39,6 +39,11 @@ ManeuverInput load_maneuver(const ManeuverArgs& args) {
     m.notes = std::move(t.notes);
     m.plan = std::move(t.plan);
     if (m.plan) m.inputs.push_back(m.plan->file);
+    m.runs = std::move(t.runs);
+    for (const io::TemplateRun& r : m.runs) {
+      m.inputs.push_back(r.vehicle_file);
+      if (!r.maneuver_file.empty()) m.inputs.push_back(r.maneuver_file);
+    }
     return m;
   }
   if (args.vehicle.empty() || args.path.empty())

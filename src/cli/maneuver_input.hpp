@@ -35,6 +35,7 @@ struct ManeuverInput {
   geom::Vec2 origin{0.0, 0.0};           ///< metres: plan coordinates of the path's local (0, 0)
   std::vector<std::string> notes;        ///< changes made to a drawn path (fillets, transitions)
   std::optional<io::TemplatePlan> plan;  ///< a template's [plan]
+  std::vector<io::TemplateRun> runs;     ///< a template's [[run]] entries
 };
 
 /// Declares the positional TEMPLATE and --vehicle/--path on `app` (neither required: load()

@@ -19,8 +19,9 @@ void add_plan_options(CLI::App* app, PlanArgs& a, bool strict) {
   a.clearance_option =
       app->add_option("--clearance", a.clearance,
                       "clearance added round the swept envelope, in the output units (default 0)");
-  app->add_option("--place", a.place,
-                  "x,y,rotation_deg: where the maneuver's origin lies in plan coordinates (plan units)");
+  app->add_option(
+      "--place", a.place,
+      "x,y,rotation_deg: where the maneuver's origin lies in plan coordinates (plan units)");
   if (strict) app->add_flag("--strict", a.strict, "exit 1 when there is any conflict");
 }
 

@@ -91,7 +91,10 @@ int run(const RenderArgs& a) {
   // writer checks again at the end; this one fails fast, with the clearer message, for
   // `-o TEMPLATE.toml`.
   const std::string plan_file = !a.plan.plan.empty() ? a.plan.plan : t.plan ? t.plan->file : "";
-  for (const std::string& input : {a.file, t.vehicle_file, t.maneuver_file, plan_file}) {
+  std::vector<std::string> inputs{a.file, t.vehicle_file, t.maneuver_file, plan_file};
+  for (const io::TemplateRun& r : t.runs)
+    inputs.insert(inputs.end(), {r.vehicle_file, r.maneuver_file});
+  for (const std::string& input : inputs) {
     std::error_code ec;
     if (!input.empty() && std::filesystem::equivalent(output, input, ec) && !ec)
       throw io::InputError({}, "-o", fmt::format("refusing to overwrite input file '{}'", input),
@@ -135,7 +138,9 @@ int run(const RenderArgs& a) {
   const std::string bytes =
       render::render_to_memory(sheet.scene, style, sheet.page, sheet.placement, format, ro);
   // The output may not overwrite any of these (checked by the atomic writer).
-  write_output(output, bytes, {a.file, t.vehicle_file, t.maneuver_file, style_path, plan_file});
+  inputs.push_back(style_path);
+  std::erase(inputs, std::string());
+  write_output(output, bytes, inputs);
   if (!a.quiet && output != "-") {
     std::string numbers;
     if (const auto& arc = sheet.metrics.arc)
@@ -146,7 +151,14 @@ int run(const RenderArgs& a) {
                sheet.page.orientation == render::Orientation::landscape ? "landscape" : "portrait",
                sheet.placement.scale.label(), numbers);
   }
-  const bool failed = !sheet.trajectory.events.empty() || !sheet.check.conflicts.empty();
+  bool failed = !sheet.trajectory.events.empty() || !sheet.check.conflicts.empty();
+  for (const compose::RunResult& r : sheet.runs) {
+    report_events(r.trajectory, t.units);
+    for (const auto& c : r.check.conflicts)
+      warn(fmt::format("conflict ({}): layer {} entity {}: {:.3f} {} past the line", r.name,
+                       c.layer, c.handle, c.conflict.max_intrusion / to_m, io::name(t.units)));
+    failed = failed || !r.trajectory.events.empty() || !r.check.conflicts.empty();
+  }
   return a.strict && failed ? exit_check_failed : exit_ok;
 }
 

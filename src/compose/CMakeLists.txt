@@ -11,6 +11,7 @@ set(OFFTRACK_COMPOSE_SOURCES
     sheet.cpp
     sheet_furniture.cpp
     sheet_plan.cpp
+    sheet_runs.cpp
     style_file.cpp
     template_sheet.cpp
     vehicle_drawing.cpp

@@ -98,6 +98,23 @@ render::Scale choose_scale(const io::TemplateFile& t, const SheetChoices& c, con
 
 }  // namespace
 
+std::vector<RunResult> solve_runs(const io::TemplateFile& t, const SheetChoices& choices) {
+  std::vector<RunResult> out;
+  out.reserve(t.runs.size());
+  for (const io::TemplateRun& r : t.runs) {
+    geom::SolveOptions so;
+    so.initial_headings = r.unit_headings;
+    geom::Trajectory traj = geom::solve(r.vehicle.vehicle, r.path, so);
+    geom::SweptPath swept = geom::sweep(traj, {choices.tolerance});
+    geom::Metrics metrics = geom::analyze(traj, swept);
+    PlanCheck check;
+    if (choices.plan) check = check_plan(*choices.plan, r.origin, traj, swept);
+    out.push_back(RunResult{r.name, r.style, std::move(traj), std::move(swept), std::move(metrics),
+                            std::move(check), r.origin});
+  }
+  return out;
+}
+
 std::string describe_maneuver(const io::TemplateFile& t) {
   if (t.design_turn) {
     const geom::DesignTurn& d = *t.design_turn;
@@ -184,6 +201,10 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
     check = check_plan(*choices.plan, t.origin, traj, swept);
     in.plan = &check;
   }
+  std::vector<RunResult> runs = solve_runs(t, choices);
+  for (const RunResult& r : runs)
+    in.runs.push_back(SheetRun{r.name, r.style, &r.trajectory, &r.swept, &r.metrics,
+                               choices.plan ? &r.check : nullptr, r.origin - t.origin});
   render::Scene scene = template_drawing(in, style);
 
   render::Box box = render::world_bounds(scene);
@@ -215,15 +236,9 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   ro.units = t.units;  // DXF model space in the sheet's units
   ro.title = t.title;
   ro.subject = in.maneuver;
-  Sheet out{std::move(traj),
-            std::move(swept),
-            std::move(metrics),
-            std::move(scene),
-            page,
-            placement,
-            ro,
-            {}};
-  out.check = std::move(check);
+  Sheet out{
+      std::move(traj),  std::move(swept), std::move(metrics), std::move(scene), page, placement, ro,
+      std::move(check), std::move(runs)};
   return out;
 }
 

@@ -38,6 +38,19 @@ struct SheetChoices {
   std::optional<PlanRequest> plan;
 };
 
+/// A further run ([[run]]) as solved and checked for the sheet.
+struct RunResult {
+  std::string name, style;
+  geom::Trajectory trajectory;
+  geom::SweptPath swept;
+  geom::Metrics metrics;
+  PlanCheck check;
+  geom::Vec2 origin{0.0, 0.0};  ///< metres: plan coordinates of its path's (0, 0)
+};
+
+/// Solves, sweeps, measures and (with `choices.plan`) checks every [[run]] of the template.
+std::vector<RunResult> solve_runs(const io::TemplateFile& t, const SheetChoices& choices);
+
 /// A composed sheet and the results it shows.
 struct Sheet {
   geom::Trajectory trajectory;
@@ -48,6 +61,7 @@ struct Sheet {
   render::Placement placement;
   render::RenderOptions options;  ///< title, subject, DXF units (the caller adds dpi, date)
   PlanCheck check;                ///< the plan check (inactive without a plan)
+  std::vector<RunResult> runs;    ///< the template's [[run]] entries, in order
 };
 
 /// The style a template asks for: the command line's `choice` over the template's `[sheet] style`,

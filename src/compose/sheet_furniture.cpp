@@ -147,10 +147,20 @@ std::vector<std::string> key_numbers(const SheetInput& in) {
   return out;
 }
 
-// The plan check's verdict for the title block: "Plan FILE: fits (clearance 0.50 m)" or
-// "Plan FILE: 2 conflicts (clearance 0.50 m), greatest 0.43 m past KERB".
+// The further runs and the plan check's verdict for the title block: "Plan FILE: fits (clearance
+// 0.50 m)" or "Plan FILE: 2 conflicts (clearance 0.50 m), greatest 0.43 m past KERB".
 std::vector<std::string> plan_lines(const SheetInput& in) {
   std::vector<std::string> out;
+  for (const SheetRun& r : in.runs) {
+    std::string verdict;
+    if (r.check && r.check->active)
+      verdict = r.check->conflicts.empty()
+                    ? "; fits"
+                    : fmt::format("; {} conflict{}", r.check->conflicts.size(),
+                                  r.check->conflicts.size() == 1 ? "" : "s");
+    out.push_back(fmt::format("{} ({}): max swept width {}{}", r.name, r.style,
+                              format_length(r.metrics->max_swept_width, in.units), verdict));
+  }
   if (!in.plan) return out;
   const PlanCheck& c = *in.plan;
   const std::string clearance = "clearance " + format_length(c.clearance, in.units);
@@ -184,6 +194,10 @@ std::vector<LegendEntry> legend_entries(const SheetInput& in) {
                                   {"lead_path", "Front axle centre (CTR)"},
                                   {"envelope_fill", "Swept path"},
                                   {"vehicle_outline", "Vehicle at start, end, steps"}};
+  for (const SheetRun& r : in.runs) {
+    out.push_back({r.style + "_envelope", r.name + ": swept path"});
+    out.push_back({r.style + "_paths", r.name + ": overhang, inner rear wheel"});
+  }
   if (!in.plan) return out;
   const PlanCheck& c = *in.plan;
   if (c.clearance > 0)

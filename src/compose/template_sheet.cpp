@@ -176,6 +176,7 @@ Scene template_drawing(const SheetInput& in, const Style& style) {
     add_vehicle_outline(vehicles, in.trajectory->vehicle(), in.trajectory->at(s));
 
   add_radii(scene, in);
+  if (!in.runs.empty()) add_runs(scene, in.runs);
   if (in.plan) {
     move_to_plan(scene, in.plan->to_plan);
     add_plan_results(scene, *in.plan, in.units);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "compose/plan_check.hpp"
+#include "compose/sheet_runs.hpp"
 #include "geom/metrics.hpp"
 #include "geom/swept.hpp"
 #include "geom/trajectory.hpp"
@@ -42,6 +43,7 @@ struct SheetInput {
   bool wheel_paths = false;         ///< draw every wheel's path too
   std::string version;              ///< the tool's version, for the title block
   const PlanCheck* plan = nullptr;  ///< a base plan and its conflicts, or a clearance alone
+  std::vector<SheetRun> runs;       ///< the further runs ([[run]]), drawn after the vehicles
 };
 
 /// The world-space part of the sheet (metres).

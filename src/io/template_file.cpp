@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr double min_outline_spacing = 0.01;  ///< metres
 constexpr double max_outlines = 1000;
+constexpr std::size_t kMaxRuns = 4;               ///< [[run]] entries beside the template's own
 constexpr limits::Range kClearance{1e-3, 100.0};  ///< [plan] clearance (m; 0 also allowed)
 
 std::string resolve(const std::string& base_file, const std::string& relative) {
@@ -138,46 +139,31 @@ TemplatePlan read_plan_table(const Table& t, double to_m) {
   return p;
 }
 
-}  // namespace
-
-TemplateFile read_template(const std::string& path) {
-  const Table root = parse_file(path);
-  // The other kinds of input file, given by mistake: say what they are.
-  if (root.has("unit") && !root.has("vehicle"))
-    throw root.error("unit", "this is a vehicle file, not a template",
-                     "a template names its vehicle: vehicle = \"FILE.toml\"");
-  if (root.has("segment") && !root.has("maneuver"))
-    throw root.error("segment", "this is a path file, not a template",
-                     "a template names its path: maneuver = \"FILE.toml\"");
-  root.only({"title", "units", "vehicle", "maneuver", "design_turn", "sheet", "plan"});
-  TemplateFile out;
-  out.file = path;
-  out.title = root.string("title");
-  out.units = *parse_units(root.choice("units", {"m", "ft"}));
-  const double to_m = metres_per(out.units);
-  out.vehicle_file = existing_file(root, "vehicle");
-  out.vehicle = read_vehicle(out.vehicle_file);
-
+// The maneuver of a template or of one of its runs: `maneuver = FILE` or [design_turn] in `t`.
+void read_maneuver(const Table& root, double to_m, Units units, const VehicleFile& vehicle,
+                   std::string& maneuver_file, geom::Path& path, std::vector<double>& unit_headings,
+                   geom::Vec2& origin, std::vector<std::string>& notes,
+                   std::optional<geom::DesignTurn>& design_turn) {
   const bool has_maneuver = root.has("maneuver"), has_turn = root.has("design_turn");
   if (has_maneuver == has_turn)
     throw root.error(has_maneuver ? "design_turn" : "maneuver",
                      has_maneuver ? "give either `maneuver` or [design_turn], not both"
                                   : "a template needs a `maneuver` file or a [design_turn] table");
   if (has_maneuver) {
-    out.maneuver_file = existing_file(root, "maneuver");
-    PathFile pf = read_path(out.maneuver_file);
-    check_against(pf, out.vehicle.vehicle);
-    resolve(pf, out.vehicle, out.maneuver_file);
-    out.path = std::move(pf.path);
-    out.unit_headings = std::move(pf.unit_headings);
-    out.origin = pf.origin;
-    out.notes = std::move(pf.notes);
+    maneuver_file = existing_file(root, "maneuver");
+    PathFile pf = read_path(maneuver_file);
+    check_against(pf, vehicle.vehicle);
+    resolve(pf, vehicle, maneuver_file);
+    path = std::move(pf.path);
+    unit_headings = std::move(pf.unit_headings);
+    origin = pf.origin;
+    notes = std::move(pf.notes);
   } else {
     const Table turn = root.table("design_turn");
-    const geom::DesignTurnSpec spec = read_design_turn(turn, to_m, out.vehicle.vehicle);
+    const geom::DesignTurnSpec spec = read_design_turn(turn, to_m, vehicle.vehicle);
     // Impossible radii, said in the file's units (geom speaks metres).
-    const geom::Unit& first = out.vehicle.vehicle.units.front();
-    const std::string u(name(out.units));
+    const geom::Unit& first = vehicle.vehicle.units.front();
+    const std::string u(name(units));
     auto len = [&](double metres) { return fmt::format("{:.3f} {}", metres / to_m, u); };
     if (spec.ctr && !(*spec.ctr > first.wheelbase))
       throw turn.error("ctr",
@@ -194,12 +180,69 @@ TemplateFile read_template(const std::string& path) {
                                    len(std::hypot(L, half))),
                        "give the published minimum design turning radius or `ctr`");
     try {
-      out.design_turn = geom::resolve_design_turn(out.vehicle.vehicle, spec);
+      design_turn = geom::resolve_design_turn(vehicle.vehicle, spec);
     } catch (const std::invalid_argument& e) {
       throw turn.error("exit", e.what(), "give a stated `exit` length");
     }
-    out.path = geom::design_turn_path(*out.design_turn);
+    path = geom::design_turn_path(*design_turn);
   }
+}
+
+// One [[run]]: a vehicle and a maneuver drawn beside the template's own (each defaults to the
+// template's), with a line style.
+TemplateRun read_run(const Table& t, const TemplateFile& base, double to_m) {
+  t.only({"name", "vehicle", "maneuver", "design_turn", "style"});
+  TemplateRun r;
+  if (t.has("vehicle")) {
+    r.vehicle_file = existing_file(t, "vehicle");
+    r.vehicle = read_vehicle(r.vehicle_file);
+  } else {
+    r.vehicle_file = base.vehicle_file;
+    r.vehicle = base.vehicle;
+  }
+  r.name = t.has("name") ? t.string("name") : r.vehicle.vehicle.name;
+  r.style = t.has("style") ? t.choice("style", {"check", "alternate"}) : "check";
+  if (t.has("maneuver") || t.has("design_turn")) {
+    read_maneuver(t, to_m, base.units, r.vehicle, r.maneuver_file, r.path, r.unit_headings,
+                  r.origin, r.notes, r.design_turn);
+  } else {
+    if (!base.unit_headings.empty() && base.unit_headings.size() != r.vehicle.vehicle.size())
+      throw t.error("vehicle",
+                    fmt::format("the template's maneuver starts {} units at given headings; this "
+                                "vehicle has {}",
+                                base.unit_headings.size(), r.vehicle.vehicle.size()),
+                    "give the run its own `maneuver`");
+    r.maneuver_file = base.maneuver_file;
+    r.path = base.path;
+    r.unit_headings = base.unit_headings;
+    r.origin = base.origin;
+    r.design_turn = base.design_turn;
+  }
+  return r;
+}
+
+}  // namespace
+
+TemplateFile read_template(const std::string& path) {
+  const Table root = parse_file(path);
+  // The other kinds of input file, given by mistake: say what they are.
+  if (root.has("unit") && !root.has("vehicle"))
+    throw root.error("unit", "this is a vehicle file, not a template",
+                     "a template names its vehicle: vehicle = \"FILE.toml\"");
+  if (root.has("segment") && !root.has("maneuver"))
+    throw root.error("segment", "this is a path file, not a template",
+                     "a template names its path: maneuver = \"FILE.toml\"");
+  root.only({"title", "units", "vehicle", "maneuver", "design_turn", "sheet", "plan", "run"});
+  TemplateFile out;
+  out.file = path;
+  out.title = root.string("title");
+  out.units = *parse_units(root.choice("units", {"m", "ft"}));
+  const double to_m = metres_per(out.units);
+  out.vehicle_file = existing_file(root, "vehicle");
+  out.vehicle = read_vehicle(out.vehicle_file);
+
+  read_maneuver(root, to_m, out.units, out.vehicle, out.maneuver_file, out.path, out.unit_headings,
+                out.origin, out.notes, out.design_turn);
   if (root.has("sheet")) {
     const Table sheet = root.table("sheet");
     out.sheet = read_sheet(sheet, to_m);
@@ -216,6 +259,14 @@ TemplateFile read_template(const std::string& path) {
     }
   }
   if (root.has("plan")) out.plan = read_plan_table(root.table("plan"), to_m);
+  if (root.has("run")) {
+    const std::vector<Table> runs = root.array_of_tables("run");
+    if (runs.size() > kMaxRuns)
+      throw root.error("run",
+                       fmt::format("{} runs, more than the limit of {}", runs.size(), kMaxRuns),
+                       "split the comparison over several sheets");
+    for (const Table& r : runs) out.runs.push_back(read_run(r, out, to_m));
+  }
   return out;
 }
 

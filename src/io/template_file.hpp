@@ -33,6 +33,11 @@
 //                                 (the plan's units, degrees CCW); for a maneuver built at the
 //                                 origin, such as a [design_turn] (default: 0, 0, 0)
 //     pass_through = true|false   DXF output: copy the plan's own layers unchanged (default false)
+//   [[run]]                       optional, up to 4: more vehicles/maneuvers on the same sheet
+//     name = "..."                legend text (default: the vehicle's name)
+//     vehicle = "FILE"            default: the template's vehicle
+//     maneuver = "FILE" | [run.design_turn]   default: the template's maneuver
+//     style = "check" | "alternate"   line style of its swept path (default "check")
 #pragma once
 
 #include <map>
@@ -82,6 +87,22 @@ struct TemplatePlan {
   bool pass_through = false;
 };
 
+/// A `[[run]]`: another vehicle and maneuver drawn on the same sheet (a check vehicle, the other
+/// turn), in the line style `style` ("check" or "alternate"). Vehicle and maneuver default to the
+/// template's.
+struct TemplateRun {
+  std::string name;   ///< for the legend; default the vehicle's name
+  std::string style;  ///< "check" | "alternate"
+  std::string vehicle_file;
+  VehicleFile vehicle;
+  std::string maneuver_file;  ///< "" for a design turn
+  geom::Path path;
+  std::vector<double> unit_headings;
+  geom::Vec2 origin{0.0, 0.0};
+  std::vector<std::string> notes;
+  std::optional<geom::DesignTurn> design_turn;
+};
+
 struct TemplateFile {
   std::string file;  ///< the template's path as given
   std::string title;
@@ -97,6 +118,7 @@ struct TemplateFile {
   geom::Vec2 origin{0.0, 0.0};     ///< metres: plan coordinates of the path's local (0, 0)
   std::vector<std::string> notes;  ///< changes made to a drawn path (fillets, transitions)
   std::optional<TemplatePlan> plan;
+  std::vector<TemplateRun> runs;  ///< [[run]] entries, in file order (at most 4)
 };
 
 /// Throws InputError (file, line, column, key) for anything wrong, including a missing vehicle or

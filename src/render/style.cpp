@@ -19,6 +19,8 @@ const std::vector<std::string>& known_roles() {
       "title_block", "title_text", "scale_bar", "legend", "warning",
       // a base plan under a template: its lines, the clearance line, conflicts and their labels
       "plan_lines", "clearance_line", "conflict", "conflict_hatch", "conflict_label",
+      // further runs of a sheet ([[run]]): their swept path outline and their paths
+      "check_envelope", "check_paths", "alternate_envelope", "alternate_paths",
       // paper-style figures
       "axes", "tick_labels", "curve", "curve_dashed", "evolute", "circle", "point_label", "caption",
       "plot_path", "plot_body", "plot_axle_line", "plot_curve_3", "plot_curve_4", "plot_guide",

@@ -96,3 +96,32 @@ print("ok")
   INFO(slurp(tmp.path("out.txt")));
   CHECK(status == 0);
 }
+
+TEST_CASE("cli.plan_template.runs_reported_like_single_runs", "[cli]") {
+  TempDir tmp;
+  // The template's [[run]] SU-30 is reported exactly as the SU-30 alone on the same path and plan.
+  const RunResult all = run(tmp, {"analyze", source_file(kTemplate), "--json"});
+  REQUIRE(all.code == 0);
+  const auto runs = all.out.find("\"runs\": [");
+  REQUIRE(runs != std::string::npos);
+  CHECK(all.out.find("\"name\": \"SU-30\"", runs) != std::string::npos);
+  CHECK(all.out.find("\"style\": \"check\"", runs) != std::string::npos);
+  const RunResult one =
+      run(tmp, {"analyze", "--json", "--vehicle", source_file("templates/vehicles/su-30.toml"),
+                "--path", source_file("templates/maneuvers/intersection-right-turn.toml"), "--plan",
+                source_file("templates/plan/intersection.dxf"), "--obstacles", "KERB,ISLAND",
+                "--clearance", "0.5"});
+  REQUIRE(one.code == 0);
+  auto value_after = [](const std::string& s, const std::string& key, std::size_t from) {
+    const auto at = s.find("\"" + key + "\": ", from);
+    REQUIRE(at != std::string::npos);
+    return std::strtod(s.c_str() + at + key.size() + 4, nullptr);
+  };
+  CHECK(value_after(all.out, "max_swept_width", runs) ==
+        value_after(one.out, "max_swept_width", 0));
+  CHECK(value_after(all.out, "max_intrusion", runs) == value_after(one.out, "max_intrusion", 0));
+  // A template without [[run]] writes no "runs" key.
+  const RunResult plain =
+      run(tmp, {"analyze", source_file("templates/aashto/wb-67.toml"), "--json"});
+  CHECK(plain.out.find("\"runs\"") == std::string::npos);
+}

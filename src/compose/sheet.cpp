@@ -233,7 +233,8 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   add_sheet_furniture(scene, in, page, placement, style);
 
   render::RenderOptions ro;
-  ro.units = t.units;  // DXF model space in the sheet's units
+  ro.units = t.units;                // DXF model space in the sheet's units
+  ro.dxf_split_by_role = {"paths"};  // each path on its own DXF layer (the CTR path can be frozen)
   ro.title = t.title;
   ro.subject = in.maneuver;
   Sheet out{

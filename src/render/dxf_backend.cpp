@@ -140,8 +140,9 @@ int true_colour(const Rgba& c) {
   return (c.r << 16) | (c.g << 8) | c.b;
 }
 
-/// UTF-8 -> DXF R2000 text: printable ASCII as is, anything else as \U+XXXX; "%%" (a control
-/// code prefix) is written so that it reads back literally.
+/// UTF-8 -> DXF R2000 text: printable ASCII as is; the degree, plus-minus and diameter signs as
+/// the control codes %%d, %%p, %%c; anything else as \U+XXXX; "%%" (a control code prefix) is
+/// written so that it reads back literally.
 std::string dxf_text(std::string_view s) {
   std::string out;
   for (std::size_t i = 0; i < s.size();) {
@@ -180,6 +181,13 @@ std::string dxf_text(std::string_view s) {
       out += ' ';
     } else if (cp >= 0x20 && cp < 0x7F) {
       out += static_cast<char>(cp);
+    } else if (cp == 0xB0) {
+      out += "%%d";  // the degree sign: CAD's control code (every reader shows "°"; ezdxf,
+                     // LibreCAD and some viewers leave "\\U+00B0" undecoded in a TEXT)
+    } else if (cp == 0xB1) {
+      out += "%%p";  // plus-minus
+    } else if (cp == 0x2300) {
+      out += "%%c";  // diameter
     } else if (cp >= 0x7F) {
       out += fmt::format("\\U+{:04X}", static_cast<std::uint32_t>(cp));
     }  // other control characters are dropped
@@ -750,11 +758,30 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   // Names: one DXF layer per world layer, then the title layer; a linetype per dashed role.
   NameSet layer_names;
   std::vector<std::string> dxf_layers(scene.layers.size());
+  // Layers split by role: the DXF layer of each item (empty for the other layers).
+  std::vector<std::vector<std::string>> item_layers(scene.layers.size());
+  std::vector<std::string> table;  // every layer name, in order
   std::vector<LinetypeDef> linetypes;
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     const LaidLayer& l = scene.layers[i];
     if (l.space != Space::world) continue;
-    dxf_layers[i] = layer_names.claim(dxf_name(l.name));
+    const auto& split = options.dxf_split_by_role;
+    if (std::find(split.begin(), split.end(), l.name) != split.end()) {
+      std::vector<std::pair<std::string, std::string>> by_role;  // role, DXF layer
+      for (const LaidItem& it : l.items) {
+        auto known = std::find_if(by_role.begin(), by_role.end(),
+                                  [&](const auto& p) { return p.first == it.role; });
+        if (known == by_role.end()) {
+          by_role.emplace_back(it.role, layer_names.claim(dxf_name(l.name + "-" + it.role)));
+          table.push_back(by_role.back().second);
+          known = std::prev(by_role.end());
+        }
+        item_layers[i].push_back(known->second);
+      }
+    } else {
+      dxf_layers[i] = layer_names.claim(dxf_name(l.name));
+      table.push_back(dxf_layers[i]);
+    }
     for (const LaidItem& it : l.items) {
       const RoleStyle& s = style.role(it.role);
       if (!s.stroke.visible()) continue;
@@ -815,12 +842,9 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   const auto layer_entry = [&](const std::string& name) {
     dxf.writeLayer(dw, DL_LayerData(name, 0), DL_Attributes("", 7, -3, "CONTINUOUS", 1.0));
   };
-  int layer_count = 2;  // "0" and the title layer
-  for (const LaidLayer& l : scene.layers) layer_count += l.space == Space::world ? 1 : 0;
-  dw.tableLayers(layer_count);
+  dw.tableLayers(static_cast<int>(table.size()) + 2);  // and "0" and the title layer
   layer_entry("0");
-  for (const std::string& name : dxf_layers)
-    if (!name.empty()) layer_entry(name);
+  for (const std::string& name : table) layer_entry(name);
   layer_entry(title_layer);
   dw.tableEnd();
 
@@ -852,7 +876,9 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   Painter painter(dxf, dw, style, u);
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     if (scene.layers[i].space != Space::world) continue;
-    for (const LaidItem& item : scene.layers[i].items) painter.draw(item, dxf_layers[i]);
+    const auto& items = scene.layers[i].items;
+    for (std::size_t k = 0; k < items.size(); ++k)
+      painter.draw(items[k], item_layers[i].empty() ? dxf_layers[i] : item_layers[i][k]);
   }
   for (std::size_t i = 0; i < notes.size(); ++i)
     painter.note(title_layer, notes[i].first, note_at[i], notes[i].second);

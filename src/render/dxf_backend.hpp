@@ -15,7 +15,9 @@
 // Layers. One DXF layer per WORLD scene layer, in scene order, named after it with every
 // character other than a letter, digit, '_' or '-' replaced by '_' (and "_2", "_3", ... appended
 // if that collides, case-insensitively, with an earlier layer, "0" or "Defpoints"). Every layer
-// is colour 7, CONTINUOUS; each entity carries its role's colour, lineweight and linetype.
+// is colour 7, CONTINUOUS; each entity carries its role's colour, lineweight and linetype. A layer
+// named in RenderOptions::dxf_split_by_role becomes one DXF layer per role of its items, named
+// LAYER-ROLE (in order of first use), so each path of a sheet can be frozen on its own.
 // PAPER layers (title block, scale bar, legend) are not written: they only make sense on the
 // sheet. Instead a "title" layer carries the title, subject (RenderOptions) and the scale note as
 // TEXT below the drawing's extent.
@@ -48,8 +50,10 @@
 // units at the sheet's scale ($LTSCALE 1, entity linetype scale 1): plotted at that scale the
 // dashes are as long as in the PDF. An odd-length dash list is repeated once, as in SVG/Cairo.
 //
-// Text encoding: ASCII, with every other character written as \U+XXXX (the R2000 escape that
-// AutoCAD, BricsCAD, LibreCAD and ezdxf read); $DWGCODEPAGE ANSI_1252.
+// Text encoding: ASCII; the degree, plus-minus and diameter signs as the TEXT control codes %%d,
+// %%p and %%c (which every CAD reader shows as the sign: ezdxf's plain_text() too, where it leaves
+// \U+00B0 as written); every other character as \U+XXXX (the R2000 escape AutoCAD and BricsCAD
+// read); $DWGCODEPAGE ANSI_1252.
 //
 // Reproducibility: identical inputs give identical bytes. Handles are sequential from a fixed
 // start, there are no dates, and numbers are written locale-independently as the shortest

@@ -61,6 +61,9 @@ struct RenderOptions {
   io::Units units = io::Units::m;       ///< DXF only: model-space units (metres or feet)
   LayerSelection layers;                ///< which layers to draw (after layout: see layout.hpp)
   std::string layers_key = "--layers";  ///< the option named in an unknown-layer error
+  /// DXF only: scene layers whose items go to one DXF layer per role, named LAYER-ROLE (e.g. a
+  /// sheet's "paths": "paths-lead_path", the CTR path, on its own layer so CAD can freeze it).
+  std::vector<std::string> dxf_split_by_role;
   /// PDF creation/modification date, seconds since 1970-01-01T00:00:00Z (>= 0). The caller
   /// chooses it (the CLI: SOURCE_DATE_EPOCH, io/source_date.hpp); the default is 2000-01-01 so
   /// that output never depends on the clock.

@@ -125,3 +125,34 @@ TEST_CASE("cli.plan_template.runs_reported_like_single_runs", "[cli]") {
       run(tmp, {"analyze", source_file("templates/aashto/wb-67.toml"), "--json"});
   CHECK(plain.out.find("\"runs\"") == std::string::npos);
 }
+
+TEST_CASE("cli.plan_template.dxf_layers_and_degree_sign", "[cli]") {
+  TempDir tmp;
+  const std::string py = ezdxf_python();
+  REQUIRE(!py.empty());
+  REQUIRE(run(tmp, {"render", source_file(kTemplate), "-o", tmp.path("t.dxf")}).code == 0);
+  tmp.write("check.py", R"(import sys, ezdxf
+doc = ezdxf.readfile(sys.argv[1])
+assert not doc.audit().has_errors
+names = {l.dxf.name for l in doc.layers}
+# One layer per path (the CTR path can be frozen), the plan's shown layers, the run, the conflict.
+for n in ("paths-lead_path", "paths-front_overhang_path", "paths-outer_front_wheel_path",
+          "paths-inner_rear_wheel_path", "plan-KERB", "plan-ISLAND", "run-2", "conflicts",
+          "clearance"):
+    assert n in names, (n, sorted(names))
+msp = doc.modelspace()
+assert msp.query("LWPOLYLINE[layer=='paths-lead_path']"), "no CTR path"
+# The degree sign reads back as one: the angle marks say 0°, 30°, 60°, 90°.
+marks = sorted(e.plain_text() for e in msp.query("TEXT[layer=='labels']") if e.plain_text().endswith("\u00b0"))
+assert marks == ["0\u00b0", "30\u00b0", "60\u00b0", "90\u00b0"], marks
+# The conflict label.
+assert "4.38 m" in [e.plain_text() for e in msp.query("TEXT[layer=='labels']")]
+print("ok")
+)");
+  const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +
+                          shell_quote(tmp.path("t.dxf")) + " > " +
+                          shell_quote(tmp.path("out.txt")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("out.txt")));
+  CHECK(status == 0);
+}

@@ -121,9 +121,8 @@ assert len(c) == 1 and near(c[0].dxf.radius, 2.5) and near(c[0].dxf.center.x, -4
 a = on('marks', 'ARC')
 assert len(a) == 1 and near(a[0].dxf.radius, 3) and near(a[0].dxf.start_angle, 0) and near(a[0].dxf.end_angle, 90)
 t = on('my_layer_1', 'TEXT')
-assert len(t) == 1 and t[0].dxf.text == 'START 90\\U+00B0', t[0].dxf.text
-from ezdxf.lldxf.encoding import decode_dxf_unicode
-assert decode_dxf_unicode(t[0].dxf.text) == 'START 90\u00b0'
+assert len(t) == 1 and t[0].dxf.text == 'START 90%%d', t[0].dxf.text
+assert t[0].plain_text() == 'START 90\u00b0', t[0].plain_text()
 # Laid out (layout.hpp): a left-aligned TEXT at the baseline start, one cap height below the top.
 assert near(t[0].dxf.insert.x, -1) and near(t[0].dxf.insert.y, -17 - 7 * 25.4 / 72 * 0.2 * 1493 / 2048), t[0].dxf.insert
 # 7 pt at 1:200: em 7 * 25.4 / 72 mm = 2.469 mm -> 0.4939 m; the TEXT height is its cap height.

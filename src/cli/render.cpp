@@ -44,6 +44,7 @@ struct RenderArgs {
   bool fit = false, strict = false, quiet = false;
   LayerArgs layers;
   PlanArgs plan;
+  bool plan_layers = false;  ///< DXF: pass the plan's own layers through
 };
 
 // `--set KEY=VALUE` for the title block's fields (io::kTitleFields).
@@ -116,7 +117,13 @@ int run(const RenderArgs& a) {
   const bool plan_asked = !a.plan.plan.empty() || t.plan || !a.plan.obstacles.empty() ||
                           !a.plan.place.empty() ||
                           (a.plan.clearance_option && a.plan.clearance_option->count() > 0);
-  if (plan_asked) choices.plan = plan_request(a.plan, t.plan ? &*t.plan : nullptr, t.units);
+  if (a.plan_layers && !plan_asked)
+    throw io::InputError({}, "--plan-layers", "needs a plan",
+                         "give --plan FILE or a [plan] table in the template");
+  if (plan_asked) {
+    choices.plan = plan_request(a.plan, t.plan ? &*t.plan : nullptr, t.units);
+    if (a.plan_layers) choices.plan->pass_through = true;
+  }
   // A bad page or DPI fails before the work, and so does a job over the work caps.
   if (format == render::Format::png)
     render::validate_dpi(a.dpi, compose::sheet_page(t, choices), "--dpi");
@@ -192,6 +199,8 @@ Command add_render(CLI::App& parent) {
   app->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_layer_options(app, args->layers);
   add_plan_options(app, args->plan, false);
+  app->add_flag("--plan-layers", args->plan_layers,
+                "DXF: copy the plan's own layers into the drawing (as [plan] pass_through = true)");
   return {app, [args] { return run(*args); }};
 }
 

@@ -235,6 +235,18 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   render::RenderOptions ro;
   ro.units = t.units;                // DXF model space in the sheet's units
   ro.dxf_split_by_role = {"paths"};  // each path on its own DXF layer (the CTR path can be frozen)
+  if (check.active) {
+    // A sheet on a plan: its DXF in the plan's unit when that is metres or feet, so it drops onto
+    // the plan; with pass_through, the plan's own line work too.
+    if (check.plan.units == "m") ro.units = io::Units::m;
+    if (check.plan.units == "ft") ro.units = io::Units::ft;
+    if (check.pass_through)
+      for (const io::PlanShape& s : check.plan.shapes) {
+        render::DxfPassThrough p{s.layer, {}, s.bulges, s.closed};
+        for (const geom::Vec2& q : s.points) p.points.push_back(check.plan.origin + q);
+        ro.dxf_pass_through.push_back(std::move(p));
+      }
+  }
   ro.title = t.title;
   ro.subject = in.maneuver;
   Sheet out{

@@ -792,6 +792,22 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
       if (!pattern.empty()) linetypes.push_back({linetype_name(it.role), it.role, pattern});
     }
   }
+  // Passed-through line work keeps its own layer names (made unique like the others).
+  std::vector<std::string> pass_layers;
+  {
+    std::vector<std::pair<std::string, std::string>> seen;  // given name, DXF name
+    for (const DxfPassThrough& p : options.dxf_pass_through) {
+      auto known =
+          std::find_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first == p.layer; });
+      if (known == seen.end()) {
+        seen.emplace_back(p.layer, layer_names.claim(dxf_name(p.layer)));
+        table.insert(table.begin() + static_cast<std::ptrdiff_t>(seen.size() - 1),
+                     seen.back().second);
+        known = std::prev(seen.end());
+      }
+      pass_layers.push_back(known->second);
+    }
+  }
   const std::string title_layer = layer_names.claim("title");
 
   // The notes on the title layer, below the drawing.
@@ -874,6 +890,19 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
 
   dw.sectionEntities();
   Painter painter(dxf, dw, style, u);
+  for (std::size_t i = 0; i < options.dxf_pass_through.size(); ++i) {
+    const DxfPassThrough& p = options.dxf_pass_through[i];
+    if (p.points.size() < 2) continue;
+    // Colour 256, lineweight -1, linetype BYLAYER: as the layer says.
+    const DL_Attributes a(pass_layers[i], 256, -1, -1, "BYLAYER");
+    dxf.writePolyline(
+        dw, DL_PolylineData(static_cast<int>(p.points.size()), 0, 0, p.closed ? 1 : 0), a);
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const Vec2 q = u.point(p.points[k]);
+      dxf.writeVertex(dw, DL_VertexData(q.x(), q.y(), 0, k < p.bulges.size() ? p.bulges[k] : 0.0));
+    }
+    dxf.writePolylineEnd(dw);
+  }
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     if (scene.layers[i].space != Space::world) continue;
     const auto& items = scene.layers[i].items;

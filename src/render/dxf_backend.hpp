@@ -18,6 +18,9 @@
 // is colour 7, CONTINUOUS; each entity carries its role's colour, lineweight and linetype. A layer
 // named in RenderOptions::dxf_split_by_role becomes one DXF layer per role of its items, named
 // LAYER-ROLE (in order of first use), so each path of a sheet can be frozen on its own.
+// RenderOptions::dxf_pass_through (a base plan's own line work) comes first, on layers named as
+// given (made unique the same way), as LWPOLYLINEs with their bulges (arcs stay exact), colour,
+// linetype and lineweight BYLAYER.
 // PAPER layers (title block, scale bar, legend) are not written: they only make sense on the
 // sheet. Instead a "title" layer carries the title, subject (RenderOptions) and the scale note as
 // TEXT below the drawing's extent.

@@ -53,6 +53,17 @@ inline constexpr double min_dpi = 30, max_dpi = 1200;
 /// Largest PNG side in pixels (Cairo's image limit).
 inline constexpr int max_png_pixels = 32767;
 
+/// DXF only: line work copied into the drawing on its own layer name (a base plan's layers, passed
+/// through): a bulge polyline in world metres (bulges[i] = tan(sweep / 4) of the piece leaving
+/// point i; empty: straight), written as an LWPOLYLINE with colour, linetype and lineweight
+/// BYLAYER. Render knows no plan: the caller fills these.
+struct DxfPassThrough {
+  std::string layer;
+  std::vector<Vec2> points;
+  std::vector<double> bulges;
+  bool closed = false;
+};
+
 struct RenderOptions {
   double dpi = 150;                     ///< PNG only; [min_dpi, max_dpi]
   std::string title;                    ///< PDF /Title; DXF: a TEXT on the "title" layer
@@ -64,6 +75,7 @@ struct RenderOptions {
   /// DXF only: scene layers whose items go to one DXF layer per role, named LAYER-ROLE (e.g. a
   /// sheet's "paths": "paths-lead_path", the CTR path, on its own layer so CAD can freeze it).
   std::vector<std::string> dxf_split_by_role;
+  std::vector<DxfPassThrough> dxf_pass_through;  ///< DXF only: drawn first, on their own layers
   /// PDF creation/modification date, seconds since 1970-01-01T00:00:00Z (>= 0). The caller
   /// chooses it (the CLI: SOURCE_DATE_EPOCH, io/source_date.hpp); the default is 2000-01-01 so
   /// that output never depends on the clock.

@@ -156,3 +156,40 @@ print("ok")
   INFO(slurp(tmp.path("out.txt")));
   CHECK(status == 0);
 }
+
+TEST_CASE("cli.plan_template.dxf_passes_the_plan_through", "[cli]") {
+  TempDir tmp;
+  const std::string py = ezdxf_python();
+  REQUIRE(!py.empty());
+  REQUIRE(
+      run(tmp, {"render", source_file(kTemplate), "-o", tmp.path("t.dxf"), "--plan-layers"}).code ==
+      0);
+  // Every line, arc, circle and polyline of the plan is in the drawing on its own layer, at its
+  // own coordinates (to the last digit: the reader keeps them relative to an exact local origin).
+  tmp.write("check.py", R"(import sys, ezdxf
+out = ezdxf.readfile(sys.argv[1])
+assert not out.audit().has_errors
+assert out.header["$INSUNITS"] == 6  # the plan's metres
+plan = ezdxf.readfile(sys.argv[2])
+def ends(e):
+    if e.dxftype() == "LINE":
+        return [tuple(e.dxf.start)[:2], tuple(e.dxf.end)[:2]]
+    if e.dxftype() == "ARC":
+        return [tuple(e.start_point)[:2], tuple(e.end_point)[:2]]
+    return [p[:2] for p in e.get_points("xy")]
+for layer in ("KERB", "ISLAND", "CENTRELINE", "BAY", "BAY_PATH"):
+    a = sorted(ends(e) for e in plan.modelspace().query(f"*[layer=='{layer}']"))
+    b = sorted(ends(e) for e in out.modelspace().query(f"LWPOLYLINE[layer=='{layer}']"))
+    assert len(a) == len(b), (layer, len(a), len(b))
+    for x, y in zip(a, b):
+        assert all(abs(p[0] - q[0]) < 1e-9 and abs(p[1] - q[1]) < 1e-9 for p, q in zip(x, y)), (layer, x, y)
+print("ok")
+)");
+  const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +
+                          shell_quote(tmp.path("t.dxf")) + " " +
+                          shell_quote(source_file("templates/plan/intersection.dxf")) + " > " +
+                          shell_quote(tmp.path("out.txt")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("out.txt")));
+  CHECK(status == 0);
+}

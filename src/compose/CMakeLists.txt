@@ -9,8 +9,11 @@ set(OFFTRACK_COMPOSE_SOURCES
     figures_sayers.cpp
     figures_simulated.cpp
     figures_wang.cpp
+    plan_check.cpp
     sheet.cpp
     sheet_furniture.cpp
+    sheet_plan.cpp
+    sheet_runs.cpp
     style_file.cpp
     template_sheet.cpp
     vehicle_drawing.cpp

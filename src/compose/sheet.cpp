@@ -2,15 +2,22 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "compose/sheet_plan.hpp"
 #include "compose/style_file.hpp"
 #include "compose/template_sheet.hpp"
 #include "geom/solve.hpp"
 
 namespace offtrack::compose {
 namespace {
+
+/// The margin of plan round the maneuver on a sheet with a plan: the larger of these (metres,
+/// fraction of the maneuver's larger side).
+constexpr double kPlanMarginM = 5.0;
+constexpr double kPlanMarginFraction = 0.1;
 
 std::string segment_text(const geom::Segment& seg, io::Units u) {
   const char* dir = seg.direction < 0 ? " (reverse)" : "";
@@ -90,6 +97,23 @@ render::Scale choose_scale(const io::TemplateFile& t, const SheetChoices& c, con
 }
 
 }  // namespace
+
+std::vector<RunResult> solve_runs(const io::TemplateFile& t, const SheetChoices& choices) {
+  std::vector<RunResult> out;
+  out.reserve(t.runs.size());
+  for (const io::TemplateRun& r : t.runs) {
+    geom::SolveOptions so;
+    so.initial_headings = r.unit_headings;
+    geom::Trajectory traj = geom::solve(r.vehicle.vehicle, r.path, so);
+    geom::SweptPath swept = geom::sweep(traj, {choices.tolerance});
+    geom::Metrics metrics = geom::analyze(traj, swept);
+    PlanCheck check;
+    if (choices.plan) check = check_plan(*choices.plan, r.origin, traj, swept);
+    out.push_back(RunResult{r.name, r.style, std::move(traj), std::move(swept), std::move(metrics),
+                            std::move(check), r.origin});
+  }
+  return out;
+}
 
 std::string describe_maneuver(const io::TemplateFile& t) {
   if (t.design_turn) {
@@ -172,20 +196,63 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   in.angle_marks_deg = t.sheet.angle_marks_deg;
   in.wheel_paths = t.sheet.wheel_paths;
   in.version = choices.version;
+  PlanCheck check;
+  if (choices.plan) {
+    check = check_plan(*choices.plan, t.origin, traj, swept);
+    in.plan = &check;
+  }
+  std::vector<RunResult> runs = solve_runs(t, choices);
+  for (const RunResult& r : runs)
+    in.runs.push_back(SheetRun{r.name, r.style, &r.trajectory, &r.swept, &r.metrics,
+                               choices.plan ? &r.check : nullptr, r.origin - t.origin});
   render::Scene scene = template_drawing(in, style);
 
-  const render::Box box = render::world_bounds(scene);
+  render::Box box = render::world_bounds(scene);
+  if (check.active && !check.show.empty() && !box.empty) {
+    // The nearby plan: a margin round the maneuver (the plan itself may be huge).
+    const double margin =
+        std::max(kPlanMarginM, kPlanMarginFraction * std::max(box.width(), box.height()));
+    box.extend(box.min - geom::Vec2(margin, margin));
+    box.extend(box.max + geom::Vec2(margin, margin));
+  }
   const render::PageSetup drawing = drawing_page(page);
   const render::Scale scale = choose_scale(t, choices, box, drawing);
   const render::Placement placement = render::place_centred(box, scale, drawing.drawable());
+  if (check.active && !check.show.empty()) {
+    // The plan clipped to the drawing area (the page less the furniture column).
+    const render::PaperRect area = drawing.drawable();
+    const double k = placement.scale.mm_per_m();
+    auto to_world = [&](double x, double y) -> geom::Vec2 {
+      return placement.world_origin + (geom::Vec2(x, y) - placement.paper_origin) / k;
+    };
+    render::Box clip;
+    clip.extend(to_world(area.x, area.y));
+    clip.extend(to_world(area.x + area.width, area.y + area.height));
+    add_plan_underlay(scene, check, clip);
+  }
   add_sheet_furniture(scene, in, page, placement, style);
 
   render::RenderOptions ro;
-  ro.units = t.units;  // DXF model space in the sheet's units
+  ro.units = t.units;                // DXF model space in the sheet's units
+  ro.dxf_split_by_role = {"paths"};  // each path on its own DXF layer (the CTR path can be frozen)
+  if (check.active) {
+    // A sheet on a plan: its DXF in the plan's unit when that is metres or feet, so it drops onto
+    // the plan; with pass_through, the plan's own line work too.
+    if (check.plan.units == "m") ro.units = io::Units::m;
+    if (check.plan.units == "ft") ro.units = io::Units::ft;
+    if (check.pass_through)
+      for (const io::PlanShape& s : check.plan.shapes) {
+        render::DxfPassThrough p{s.layer, {}, s.bulges, s.closed};
+        for (const geom::Vec2& q : s.points) p.points.push_back(check.plan.origin + q);
+        ro.dxf_pass_through.push_back(std::move(p));
+      }
+  }
   ro.title = t.title;
   ro.subject = in.maneuver;
-  return Sheet{
-      std::move(traj), std::move(swept), std::move(metrics), std::move(scene), page, placement, ro};
+  Sheet out{
+      std::move(traj),  std::move(swept), std::move(metrics), std::move(scene), page, placement, ro,
+      std::move(check), std::move(runs)};
+  return out;
 }
 
 }  // namespace offtrack::compose

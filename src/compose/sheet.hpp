@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "compose/plan_check.hpp"
 #include "geom/metrics.hpp"
 #include "geom/swept.hpp"
 #include "geom/trajectory.hpp"
@@ -32,7 +33,23 @@ struct SheetChoices {
   double tolerance = 0.005;  ///< swept-envelope error bound, metres (validated by the caller)
   std::string version;       ///< the tool's version, for the title block
   std::map<std::string, std::string> fields;  ///< title fields (`--set`), over the template's
+  /// A base plan to draw under the maneuver and check it against (the command line merged over
+  /// the template's [plan]: cli/plan_check.hpp); none: no plan, no clearance.
+  std::optional<PlanRequest> plan;
 };
+
+/// A further run ([[run]]) as solved and checked for the sheet.
+struct RunResult {
+  std::string name, style;
+  geom::Trajectory trajectory;
+  geom::SweptPath swept;
+  geom::Metrics metrics;
+  PlanCheck check;
+  geom::Vec2 origin{0.0, 0.0};  ///< metres: plan coordinates of its path's (0, 0)
+};
+
+/// Solves, sweeps, measures and (with `choices.plan`) checks every [[run]] of the template.
+std::vector<RunResult> solve_runs(const io::TemplateFile& t, const SheetChoices& choices);
 
 /// A composed sheet and the results it shows.
 struct Sheet {
@@ -43,6 +60,8 @@ struct Sheet {
   render::PageSetup page;
   render::Placement placement;
   render::RenderOptions options;  ///< title, subject, DXF units (the caller adds dpi, date)
+  PlanCheck check;                ///< the plan check (inactive without a plan)
+  std::vector<RunResult> runs;    ///< the template's [[run]] entries, in order
 };
 
 /// The style a template asks for: the command line's `choice` over the template's `[sheet] style`,

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 #include "geom/vec.hpp"
 #include "io/plan.hpp"
@@ -171,11 +172,12 @@ class Collector : public DL_CreationAdapter {
 
 }  // namespace
 
-Plan read_dxf_plan(const std::string& file, const std::optional<std::string>& units,
-                   const Location& where) {
+Plan read_dxf_plan(const std::string& file, const std::string& text,
+                   const std::optional<std::string>& units, const Location& where) {
   Collector c;
   DL_Dxf dxf;
-  if (!dxf.in(file, &c))
+  std::istringstream stream(text);
+  if (!dxf.in(stream, &c))
     throw InputError(where, "", fmt::format("cannot read '{}' as DXF", file),
                      "save the drawing as ASCII DXF");
   c.flush();

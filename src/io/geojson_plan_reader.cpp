@@ -5,9 +5,7 @@
 // units come from `units`, else from a top-level "units" member (as `offtrack envelope` writes).
 #include <fmt/format.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "io/plan.hpp"
 
@@ -94,14 +92,11 @@ struct Reader {
 
 }  // namespace
 
-Plan read_geojson_plan(const std::string& file, const std::optional<std::string>& units,
-                       const Location& where) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
+Plan read_geojson_plan(const std::string& file, const std::string& text,
+                       const std::optional<std::string>& units, const Location& where) {
   json doc;
   try {
-    doc = json::parse(text.str());
+    doc = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(where, "", fmt::format("plan '{}' is not valid JSON: {}", file, e.what()),
                      "check the file with a JSON validator");

@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
+#include <string_view>
+
+#include "io/input_file.hpp"
+#include "io/limits.hpp"
 
 namespace offtrack::io {
 
@@ -73,20 +76,17 @@ Plan read_plan(const std::string& file, const std::optional<std::string>& units,
   if (units && !plan_units(*units))
     throw InputError(where, "units", fmt::format("unknown plan units '{}'", *units),
                      "use m, mm, cm, ft, in or us_ft");
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError(where, "", fmt::format("cannot open plan '{}'", file),
-                     "check the path (relative to the file that names it)");
-  std::string head(256, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
+  // The input-file policy (input_file.hpp): a regular file, at most max_plan_bytes; a FIFO or
+  // a device is refused before a byte is read.
+  const std::string text = read_input_file(file, limits::max_plan_bytes, where);
+  const std::string_view head = std::string_view(text).substr(0, 256);
   const std::size_t first = head.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && head[first] == '{')
-    return detail::read_geojson_plan(file, units, where);
+    return detail::read_geojson_plan(file, text, units, where);
   // An ASCII DXF starts with group code 0 and SECTION (possibly after 999 comments).
   if (head.find("SECTION") != std::string::npos && first != std::string::npos &&
       (head[first] == '0' || head.compare(first, 3, "999") == 0))
-    return detail::read_dxf_plan(file, units, where);
+    return detail::read_dxf_plan(file, text, units, where);
   throw InputError(where, "",
                    fmt::format("'{}' is neither an ASCII DXF (0 / SECTION ...) nor GeoJSON", file),
                    "save the drawing as ASCII DXF (R12 or later), or give a .geojson file");

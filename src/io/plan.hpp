@@ -55,15 +55,18 @@ std::optional<double> plan_units(const std::string& name);
 /// Reads a plan: DXF (by content: a "0 / SECTION" start; ASCII DXF only) or GeoJSON (".geojson" /
 /// ".json" or a leading '{'). `units` (a plan_units name) overrides the file's $INSUNITS and is
 /// required for GeoJSON without a "units" member. `where` locates the key naming the file, for
-/// messages. Throws InputError.
+/// messages. The file must be a regular file of at most limits::max_plan_bytes (input_file.hpp).
+/// Throws InputError.
 Plan read_plan(const std::string& file, const std::optional<std::string>& units = std::nullopt,
                const Location& where = {});
 
 namespace detail {
-Plan read_dxf_plan(const std::string& file, const std::optional<std::string>& units,
-                   const Location& where);
-Plan read_geojson_plan(const std::string& file, const std::optional<std::string>& units,
-                       const Location& where);
+/// The readers of the two forms, on the file's `text` (read by read_plan under the input-file
+/// policy); `file` names it in messages.
+Plan read_dxf_plan(const std::string& file, const std::string& text,
+                   const std::optional<std::string>& units, const Location& where);
+Plan read_geojson_plan(const std::string& file, const std::string& text,
+                       const std::optional<std::string>& units, const Location& where);
 /// Chooses the local origin, converts raw file coordinates (stored in shapes) to local metres.
 void localise(Plan& plan, const Location& where);
 }  // namespace detail

@@ -2,16 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <toml++/toml.h>
-#include <unistd.h>
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
+
+#include "io/input_file.hpp"
 
 namespace offtrack::io {
 
@@ -312,75 +309,10 @@ Table parse_string(std::string_view text, const std::string& name) {
   }
 }
 
-namespace {
-
-const char* kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
-[[noreturn]] void too_large(const std::string& name) {
-  throw InputError(
-      {name, 0, 0}, "",
-      fmt::format("the file is larger than the limit of {} MiB", limits::max_input_bytes >> 20),
-      "input files are small TOML texts; is this the right file?");
-}
-
-/// Reads all of `fd` (at most limits::max_input_bytes) into a string.
-std::string read_all(int fd, const std::string& name) {
-  std::string text;
-  char buffer[65536];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n == 0) break;
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      throw InputError({name, 0, 0}, "", fmt::format("cannot read file ({})", std::strerror(err)));
-    }
-    if (text.size() + static_cast<std::size_t>(n) > limits::max_input_bytes) too_large(name);
-    text.append(buffer, static_cast<std::size_t>(n));
-  }
-  return text;
-}
-
-}  // namespace
-
 Table parse_file(const std::string& path) {
-  // The input-file policy: a regular file (after following symlinks) or "-" for standard input,
-  // at most limits::max_input_bytes. Anything else (a directory, a FIFO that would block, a
-  // device like /dev/zero that never ends) is refused before reading a byte.
-  if (path == "-") return parse_string(read_all(STDIN_FILENO, "standard input"), "standard input");
-  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below anyway.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    const int err = errno;
-    throw InputError({path, 0, 0}, "", fmt::format("cannot open file ({})", std::strerror(err)));
-  }
-  struct FdCloser {
-    int fd;
-    ~FdCloser() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) {
-    const int err = errno;
-    throw InputError({path, 0, 0}, "", fmt::format("cannot open file ({})", std::strerror(err)));
-  }
-  if (S_ISDIR(st.st_mode))
-    throw InputError({path, 0, 0}, "", fmt::format("cannot open file ({})", std::strerror(EISDIR)));
-  if (!S_ISREG(st.st_mode))
-    throw InputError(
-        {path, 0, 0}, "",
-        fmt::format("cannot read {}: input must be a regular file", kind_of(st.st_mode)),
-        "give a file, or '-' to read standard input");
-  if (static_cast<std::uintmax_t>(st.st_size) > limits::max_input_bytes) too_large(path);
-  // Back to blocking reads (a regular file never blocks, but be explicit).
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  return parse_string(read_all(fd, path), path);
+  // The input-file policy (input_file.hpp): a regular file or "-", at most max_input_bytes.
+  const std::string text = read_input_file(path, limits::max_input_bytes);
+  return parse_string(text, path == "-" ? "standard input" : path);
 }
 
 }  // namespace offtrack::io

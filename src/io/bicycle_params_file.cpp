@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "geom/vec.hpp"
+#include "io/limits.hpp"
 #include "io/toml_reader.hpp"
 
 namespace offtrack::io {
@@ -19,8 +20,10 @@ BicycleParamsFile read(const Table& t) {
   geom::BicycleParams& p = out.params;
   out.name = t.optional_string("name").value_or("");
   out.source = t.optional_string("source").value_or("");
-  if (t.has("wheelbase")) p.w = t.positive("wheelbase", "length (m)");
-  if (t.has("trail")) p.c = t.finite("trail", "length (m)");
+  // Lengths are in metres and checked against their physical range (limits.hpp), like every
+  // other reader's: a subnormal or an absurd value is refused at its key.
+  if (t.has("wheelbase")) p.w = t.length("wheelbase", 1.0, limits::bicycle_length);
+  if (t.has("trail")) p.c = t.offset("trail", 1.0, limits::max_bicycle_trail);
   if (t.has("caster_deg")) {
     const double deg = t.finite("caster_deg", "angle (degrees)");
     if (!(std::abs(deg) < 90))
@@ -28,12 +31,17 @@ BicycleParamsFile read(const Table& t) {
                     "the caster angle is the steering axis' lean back from the vertical");
     p.lambda = geom::rad(deg);
   }
-  if (t.has("rear_wheel_radius")) p.R_r = t.positive("rear_wheel_radius", "length (m)");
-  if (t.has("front_wheel_radius")) p.R_f = t.positive("front_wheel_radius", "length (m)");
+  if (t.has("rear_wheel_radius"))
+    p.R_r = t.length("rear_wheel_radius", 1.0, limits::bicycle_length);
+  if (t.has("front_wheel_radius"))
+    p.R_f = t.length("front_wheel_radius", 1.0, limits::bicycle_length);
   auto crown = [&](std::string_view key, double wheel, std::string_view wheel_key) {
     const double r = t.finite(key, "length (m)");
-    if (!(r >= 0))
-      throw t.error(key, fmt::format("must be >= 0 (got {})", r),
+    if (r != 0 && !limits::length_problem(r, 1.0, limits::bicycle_crown).empty())
+      throw t.error(key,
+                    fmt::format("must be 0 or a length of {} to {} (got {} m)",
+                                limits::format_metres(limits::bicycle_crown.lo),
+                                limits::format_metres(limits::bicycle_crown.hi), r),
                     "a crown radius is the tyre's cross-section radius; 0 is a knife edge");
     if (!(r < wheel))
       throw t.error(key,

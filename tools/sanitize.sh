@@ -1,26 +1,55 @@
 #!/bin/sh
-# Builds the whole project with AddressSanitizer and UndefinedBehaviorSanitizer
+# Builds Offtrack with AddressSanitizer and UndefinedBehaviorSanitizer
 # (-fsanitize=address,undefined -fno-sanitize-recover=all: the first report fails the test) in
-# build-sanitize/ and runs the test suite there. Any argument is passed to ctest as a -R regex
-# (e.g. `sh tools/sanitize.sh '^(geom|io|bad)\.'` for a subset).
-#   usage: sh tools/sanitize.sh [CTEST_REGEX]
+# build-sanitize/ and runs tests there (leak detection on).
+#   usage: sh tools/sanitize.sh [all|ci|CTEST_REGEX]
+#     all (default)  the whole suite (builds everything)
+#     ci             the CI subset, what .ci/run adds after the README's test command: the engine,
+#                    the readers and writers, and the bad-input table — ctest -R '^(geom|io|bad)\.'
+#                    (builds offtrack, test_geom and test_io only)
+#     CTEST_REGEX    the tests matching it (builds everything), e.g. '^cli\.trace\.'
+# Prints the wall and CPU time of the build and of the tests. Run it with `nice` on a shared
+# machine.
 set -eu
 cd "$(dirname "$0")/.."
 dir=build-sanitize
-flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1"
+what=${1:-all}
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -O1"
 launcher=""
 command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
 generator=""
 command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
 # shellcheck disable=SC2086
 cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DOFFTRACK_BUILD_BENCH=OFF >/dev/null
-cmake --build "$dir" -j2
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DOFFTRACK_BUILD_BENCH=OFF >/dev/null
+case $what in
+  all) targets="" regex="" ;;
+  ci) targets="--target offtrack test_geom test_io" regex='^(geom|io|bad)\.' ;;
+  *) targets="" regex=$what ;;
+esac
+# CPU seconds (user + system) of the finished children of this shell, from `times` run in this
+# shell (not a subshell) into FILE.
+cpu() { awk 'NR == 2 { split($1, u, "m"); split($2, s, "m");
+  printf "%.0f\n", u[1] * 60 + u[2] + s[1] * 60 + s[2] }' "$1"; }
+mkdir -p "$dir"
+t0=$(date +%s)
+times >"$dir/times0"
+# shellcheck disable=SC2086
+cmake --build "$dir" -j2 $targets
+t1=$(date +%s)
+times >"$dir/times1"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-if [ $# -gt 0 ]; then
-  ctest --test-dir "$dir" -j2 --output-on-failure -R "$1"
+status=0
+if [ -n "$regex" ]; then
+  ctest --test-dir "$dir" -j2 --output-on-failure -R "$regex" || status=$?
 else
-  ctest --test-dir "$dir" -j2 --output-on-failure
+  ctest --test-dir "$dir" -j2 --output-on-failure || status=$?
 fi
+t2=$(date +%s)
+times >"$dir/times2"
+c0=$(cpu "$dir/times0") c1=$(cpu "$dir/times1") c2=$(cpu "$dir/times2")
+echo "sanitize.sh ($what): build $((t1 - t0)) s wall, $((c1 - c0)) s CPU;" \
+  "tests $((t2 - t1)) s wall, $((c2 - c1)) s CPU"
+exit $status

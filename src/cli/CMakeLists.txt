@@ -17,6 +17,7 @@ set(OFFTRACK_CLI_SOURCES
     maneuver_input.cpp
     options.cpp
     output.cpp
+    parse_errors.cpp
     plan_check.cpp
     render.cpp
     steady.cpp

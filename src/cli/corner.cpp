@@ -210,6 +210,7 @@ void write_table(std::ostream& os, const geom::Vehicle& v, const CornerOptions& 
 
 int run(const CornerOptions& o) {
   const io::VehicleFile vf = io::read_vehicle(o.vehicle);
+  warn_input(vf.warnings);
   const io::Units units = choose_units(o.units, vf.units);
   if (!(std::isfinite(o.angle) && o.angle > 0 && o.angle < 180))
     throw io::InputError(

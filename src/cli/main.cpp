@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/parse_errors.hpp"
 #include "io/error.hpp"
 
 int main(int argc, char** argv) {
@@ -22,18 +24,38 @@ int main(int argc, char** argv) {
   });
 
   const std::vector<Command> commands = add_all(app);
+  // Every subcommand takes --strict: a doubt about the input (cli/diagnostics.hpp warn_input)
+  // then exits 1. Subcommands with their own --strict (render, steady, analyze, envelope) keep
+  // their meaning and add this one.
+  for (const Command& c : commands)
+    if (!c.app->get_option_no_throw("--strict"))
+      c.app->add_flag("--strict")->description("exit 1 when the input draws a warning");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (const auto better = number_with_unit_message(e.what())) {  // "--radius 13.75m"
+      fmt::print(stderr, "offtrack: error: {}\nRun 'offtrack {} --help' for more information.\n",
+                 *better, argc > 1 ? argv[1] : "");
+      return exit_bad_input;
+    }
     // --help and --version arrive here with exit code 0; every real parse error is usage (2),
     // not CLI11's own codes (105, 106, ...).
     return app.exit(e) == 0 ? exit_ok : exit_bad_input;
   }
 
   try {
-    for (const Command& c : commands)
-      if (c.app->parsed()) return c.run();
+    for (const Command& c : commands) {
+      if (!c.app->parsed()) continue;
+      const int code = c.run();
+      const CLI::Option* strict = c.app->get_option_no_throw("--strict");
+      if (code == exit_ok && input_warning_count() > 0 && strict && strict->count() > 0) {
+        fmt::print(stderr, "offtrack: error: --strict: {} warning(s) about the input\n",
+                   input_warning_count());
+        return exit_check_failed;
+      }
+      return code;
+    }
     fmt::print(stderr, "offtrack: internal error: no subcommand ran\n");
     return exit_internal;
   } catch (const offtrack::io::InputError& e) {

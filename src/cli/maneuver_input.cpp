@@ -3,9 +3,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/diagnostics.hpp"
 #include "io/error.hpp"
 #include "io/follow_path.hpp"
 #include "io/path_file.hpp"
+#include "io/plausibility.hpp"
 #include "io/template_file.hpp"
 
 namespace offtrack::cli {
@@ -16,6 +18,18 @@ void add_maneuver_options(CLI::App* app, ManeuverArgs& args) {
   app->add_option("--vehicle", args.vehicle, "vehicle file (TOML)");
   app->add_option("--path", args.path, "path file of the lead point (TOML)");
 }
+
+namespace {
+
+/// Prints the doubts about the vehicle and about the path's length (plausibility.hpp).
+void warn_doubts(const ManeuverInput& m) {
+  std::vector<io::InputWarning> doubts = m.vehicle.warnings;
+  if (auto d = io::path_length_doubt(m.path.length(), m.vehicle.vehicle, m.units, m.path_name))
+    doubts.push_back(*d);
+  warn_input(doubts);
+}
+
+}  // namespace
 
 ManeuverInput load_maneuver(const ManeuverArgs& args) {
   const bool has_template = !args.template_file.empty();
@@ -35,6 +49,7 @@ ManeuverInput load_maneuver(const ManeuverArgs& args) {
     m.inputs = {t.file, t.vehicle_file};
     if (!t.maneuver_file.empty()) m.inputs.push_back(t.maneuver_file);
     m.design_turn = t.design_turn;
+    warn_doubts(m);
     return m;
   }
   if (args.vehicle.empty() || args.path.empty())
@@ -53,6 +68,7 @@ ManeuverInput load_maneuver(const ManeuverArgs& args) {
   m.vehicle_file = args.vehicle;
   m.path_name = args.path;
   m.inputs = {args.vehicle, args.path};
+  warn_doubts(m);
   return m;
 }
 

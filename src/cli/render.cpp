@@ -83,6 +83,7 @@ std::optional<io::Located> option_value(const std::string& value, const char* op
 
 int run(const RenderArgs& a) {
   const io::TemplateFile t = io::read_template(a.file);
+  warn_input(t.vehicle.warnings);  // doubts about the vehicle (io/plausibility.hpp)
   const std::string output = a.output.empty() ? default_output(a.file) : a.output;
   // Before anything else about the output (its extension, the work): never an input. The atomic
   // writer checks again at the end; this one fails fast, with the clearer message, for

@@ -104,6 +104,7 @@ void write_table(std::ostream& os, const geom::Vehicle& v, const geom::SteadySta
 
 int run(const SteadyOptions& o) {
   const io::VehicleFile vf = io::read_vehicle(o.vehicle);
+  warn_input(vf.warnings);
   const io::Units units = choose_units(o.units, vf.units);
   const double radius_m =
       require_length(o.radius, io::metres_per(units), io::limits::radius, "--radius");

@@ -8,11 +8,13 @@ set(OFFTRACK_IO_SOURCES
     follow_path.cpp
     geojson_plan_reader.cpp
     geojson_writer.cpp
+    input_file.cpp
     json_writer.cpp
     limits.cpp
     number.cpp
     path_file.cpp
     plan.cpp
+    plausibility.cpp
     source_date.cpp
     template_file.cpp
     toml_reader.cpp

@@ -17,9 +17,13 @@
 //   start x, y                                 |x| <= 1e8 m (state-plane coordinates fit)
 //   start heading, unit headings               any finite angle, reduced to (-180, 180] degrees
 //   path length (sum of segments)              <= 1000 km
+//   bicycle wheelbase, wheel radii             1 cm ... 10 m
+//   bicycle trail                              |x| <= 10 m
+//   bicycle crown (tyre) radii                 0 (knife edge) or 0.1 mm ... 10 m, and below
+//                                              the wheel radius
 //   units per vehicle                          <= 32
 //   segments per path                          <= 200 000
-//   input file size                            <= 16 MiB
+//   input file size                            <= 16 MiB (TOML), <= 128 MiB (a DXF/GeoJSON plan)
 #pragma once
 
 #include <cstddef>
@@ -31,16 +35,20 @@ struct Range {
   double lo, hi;
 };
 
-inline constexpr Range dimension{0.1, 100.0};      ///< wheelbase, width, track, length (m)
-inline constexpr double max_offset = 100.0;        ///< |hitch|, |front_overhang| (m)
-inline constexpr Range axle{0.0, 200.0};           ///< axle position behind the front point (m)
-inline constexpr Range segment_length{1e-3, 1e5};  ///< one segment (m)
-inline constexpr Range radius{1e-3, 1e5};          ///< any radius (m)
-inline constexpr double max_coordinate = 1e8;      ///< |x|, |y| of the start (m)
-inline constexpr double max_path_length = 1e6;     ///< sum of the segment lengths (m)
+inline constexpr Range dimension{0.1, 100.0};       ///< wheelbase, width, track, length (m)
+inline constexpr double max_offset = 100.0;         ///< |hitch|, |front_overhang| (m)
+inline constexpr Range axle{0.0, 200.0};            ///< axle position behind the front point (m)
+inline constexpr Range segment_length{1e-3, 1e5};   ///< one segment (m)
+inline constexpr Range radius{1e-3, 1e5};           ///< any radius (m)
+inline constexpr double max_coordinate = 1e8;       ///< |x|, |y| of the start (m)
+inline constexpr double max_path_length = 1e6;      ///< sum of the segment lengths (m)
+inline constexpr Range bicycle_length{1e-2, 10.0};  ///< bicycle wheelbase, wheel radius (m)
+inline constexpr double max_bicycle_trail = 10.0;   ///< |trail| (m)
+inline constexpr Range bicycle_crown{1e-4, 10.0};   ///< crown radius other than 0 (m)
 inline constexpr std::size_t max_units = 32;
 inline constexpr std::size_t max_segments = 200'000;
 inline constexpr std::uintmax_t max_input_bytes = 16u << 20;
+inline constexpr std::uintmax_t max_plan_bytes = 128u << 20;
 
 }  // namespace offtrack::io::limits
 

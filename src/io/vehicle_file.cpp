@@ -7,6 +7,7 @@
 
 #include "geom/vec.hpp"
 #include "io/limits.hpp"
+#include "io/plausibility.hpp"
 #include "io/toml_reader.hpp"
 
 namespace offtrack::io {
@@ -98,6 +99,7 @@ VehicleFile read(const Table& root) {
     // The checks above should catch everything; this is the engine's backstop.
     throw InputError(root.location(), "", e.what());
   }
+  out.warnings = vehicle_doubts(out.vehicle, out.units, units);
   return out;
 }
 

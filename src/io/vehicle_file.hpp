@@ -15,16 +15,18 @@
 //     max_articulation_deg  optional, 0 < x <= 180 degrees, not on the last unit
 //
 // Lengths are converted to metres (1 ft = 0.3048 m exactly), angles to radians. Every error is an
-// InputError naming file, line, column and key.
+// InputError naming file, line, column and key; implausible values are warnings (plausibility.hpp).
 #pragma once
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "geom/vehicle.hpp"
 #include "io/error.hpp"
 #include "io/units.hpp"
+#include "io/warning.hpp"
 
 namespace offtrack::io {
 
@@ -35,6 +37,10 @@ struct VehicleFile {
   /// Steering rate, rad/s: `steer_rate_deg_s` (> 0), or 2 max_steer / `lock_to_lock_s` (> 0,
   /// needs max_steer_deg); for steering transitions (geom/plan_path.hpp). Absent: none.
   std::optional<double> steer_rate;
+  /// Doubts about valid but implausible values (io/plausibility.hpp: a hitch sign that looks
+  /// flipped, a metric file labelled feet, ...), in file order of the rules; the command prints
+  /// them as warnings.
+  std::vector<InputWarning> warnings;
 };
 
 /// Reads and validates the vehicle file at `path`. Throws InputError.

@@ -43,6 +43,38 @@ void validate_dpi(double dpi, const PageSetup& page, const std::string& key) {
 
 namespace {
 
+/// True when `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, <= U+10FFFF).
+bool well_formed_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    std::size_t len;
+    unsigned lo = 0x80, hi = 0xBF;  // range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;  // overlong
+      if (c == 0xED) hi = 0x9F;  // surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;  // overlong
+      if (c == 0xF4) hi = 0x8F;  // > U+10FFFF
+    } else {
+      return false;
+    }
+    if (i + len > n || p[i + 1] < lo || p[i + 1] > hi) return false;
+    for (std::size_t k = 2; k < len; ++k)
+      if (p[i + k] < 0x80 || p[i + k] > 0xBF) return false;
+    i += len;
+  }
+  return true;
+}
+
 struct Checker {
   const std::string& where;
   [[noreturn]] void fail(const std::string& what) const {
@@ -77,17 +109,24 @@ struct Checker {
     finite(s.start, "start angle");
     finite(s.end, "end angle");
   }
+  void text(const std::string& t) const {
+    // Cairo refuses malformed UTF-8 by throwing mid-drawing, and SVG would be invalid XML.
+    if (!well_formed_utf8(t)) fail("text is not well-formed UTF-8");
+  }
   void operator()(const Text& s) const {
+    text(s.text);
     point(s.anchor);
     finite(s.rotation, "rotation");
     if (s.size_pt) positive(*s.size_pt, "text size (pt)");
   }
   void operator()(const Dimension& s) const {
+    text(s.label);
     point(s.a);
     point(s.b);
     finite(s.offset_mm, "offset (mm)");
   }
   void operator()(const RadialDimension& s) const {
+    text(s.label);
     point(s.centre);
     positive(s.radius, "radius");
     finite(s.angle, "angle");

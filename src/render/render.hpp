@@ -84,8 +84,8 @@ std::string render_to_memory(const Scene& scene, const Style& style, const PageS
 Layout lay_out_checked(const Scene& scene, const Style& style, const PageSetup& page,
                        const Placement& placement);
 
-/// Checks that every item of `scene` can be drawn with `style`; throws std::invalid_argument
-/// naming the layer, item index and problem.
+/// Checks that every item of `scene` can be drawn with `style` (finite, positive sizes, well-formed
+/// UTF-8 texts); throws std::invalid_argument naming the layer, item index and problem.
 void validate(const Scene& scene, const Style& style);
 
 }  // namespace offtrack::render

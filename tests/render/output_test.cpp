@@ -344,3 +344,20 @@ TEST_CASE("render.output.demo_sheets_for_looking_at") {
     }
   }
 }
+
+TEST_CASE("render.output.text_that_is_not_utf8_is_refused_before_drawing") {
+  // Fuzzing found it (fuzz/regressions/render/text-not-utf8): Cairo threw mid-drawing on a
+  // malformed UTF-8 label, an internal error. The scene check refuses it, for every format.
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  for (const std::string bad :
+       {"\xff", "ok \xc3", "\xed\xa0\x80", "\xc0\xaf", "\xf4\x90\x80\x80"}) {
+    Scene scene;
+    scene.layer("notes", Space::paper).add(Text{{10, 10}, bad}, "caption");
+    for (Format f : {Format::pdf, Format::svg, Format::png, Format::dxf})
+      CHECK_THROWS_WITH(render_to_memory(scene, default_style(), page, Placement{}, f, {}),
+                        Contains("text is not well-formed UTF-8"));
+  }
+  Scene fine;
+  fine.layer("notes", Space::paper).add(Text{{10, 10}, "R\xe2\x82\x81 = 12 m \xc2\xb0"}, "caption");
+  CHECK_NOTHROW(validate(fine, default_style()));
+}

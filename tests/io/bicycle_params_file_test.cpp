@@ -76,15 +76,15 @@ TEST_CASE("io.bicycle_params_file.lengths_have_physical_ranges") {
   // The same post-conversion range checks as the other readers (io/limits.hpp): subnormals and
   // absurd magnitudes are refused at their key, not by the engine later.
   CHECK_THAT(
-      error_of("wheelbase = 5e-324\n"),
+      params_error("wheelbase = 5e-324\n"),
       Catch::Contains("b.toml:1:13") && Catch::Contains("must be a length of 0.01 m to 10 m"));
-  CHECK_THAT(error_of("wheelbase = 1e300\n"),
+  CHECK_THAT(params_error("wheelbase = 1e300\n"),
              Catch::Contains("must be a length of 0.01 m to 10 m"));
-  CHECK_THAT(error_of("trail = 1e12\n"),
+  CHECK_THAT(params_error("trail = 1e12\n"),
              Catch::Contains("key 'trail'") && Catch::Contains("at most 10 m either way"));
-  CHECK_THAT(error_of("rear_wheel_radius = 1e-310\n"), Catch::Contains("rear_wheel_radius"));
+  CHECK_THAT(params_error("rear_wheel_radius = 1e-310\n"), Catch::Contains("rear_wheel_radius"));
   CHECK_THAT(
-      error_of("rear_crown_radius = 5e-324\n"),
+      params_error("rear_crown_radius = 5e-324\n"),
       Catch::Contains("key 'rear_crown_radius'") && Catch::Contains("must be 0 or a length"));
   CHECK(read_bicycle_params_string("rear_crown_radius = 0\n", "b.toml").params.r_r == 0);
   CHECK(read_bicycle_params_string("trail = -0.01\n", "b.toml").params.c == -0.01);

@@ -4,9 +4,12 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "render/layout.hpp"
 #include "render/math_text.hpp"
+#include "render/plot.hpp"
 #include "render/text_metrics.hpp"
 
 using namespace offtrack::render;
@@ -147,4 +150,26 @@ TEST_CASE("render.math_text.metrics_are_the_faces_own") {
   const ShapedLine li = shape_markup(FontFace::regular, "$l$ $I$", em);
   REQUIRE(li.glyphs.size() == 3);
   CHECK(li.glyphs[0].index != li.glyphs[2].index);
+}
+
+TEST_CASE("render.math_text.laid_run_carries_the_plain_form") {
+  // The layout stage's glyph run of a marked-up label: one run, glyphs from the sans and the
+  // serif italic, and the plain form that the DXF backend writes as its TEXT.
+  PlotOptions o;
+  Plot plot(o);
+  plot.view(0, 1, 0, 1);
+  plot.label({0.5, 0.5}, "circle $r_A$ [m]");
+  const Figure f = plot.finish();
+  const Layout laid = lay_out(f.scene, default_style(), f.page, f.placement);
+  int found = 0;
+  for (const LaidLayer& l : laid.layers)
+    for (const LaidItem& it : l.items)
+      if (const auto* g = std::get_if<GlyphRun>(&it.shape); g && g->text == "circle r_A [m]") {
+        ++found;
+        CHECK(l.name == kLabelsLayer);
+        bool italic = false;
+        for (const RunGlyph& q : g->glyphs) italic = italic || q.font == FontFace::serif_italic;
+        CHECK(italic);
+      }
+  CHECK(found == 1);
 }

@@ -13,10 +13,9 @@ namespace offtrack::render {
 
 namespace {
 
-constexpr double pt_mm = 25.4 / 72.0;
 constexpr double margin_left = 14.5, margin_right = 3.0, margin_top = 3.0, margin_axis = 10.0;
 constexpr double kCaptionPt = 9.0, kLegendPt = 7.0;  // the report style's caption and legend
-constexpr double caption_line = kCaptionPt * 1.25 * pt_mm;
+constexpr double caption_line = kCaptionPt * 1.25 * mm_per_pt;
 constexpr double kLegendSampleMm = 10.0;  // at least one dash period of every figure role
 constexpr double legend_row = 3.3;
 constexpr double two_pi = 6.283185307179586;
@@ -28,7 +27,7 @@ constexpr double kJumpFactor = 8.0;
 
 /// The printed width (mm) of one line of marked-up text at `size_pt` in DejaVu Sans.
 double text_width(const std::string& line, double size_pt) {
-  return shape_markup(FontFace::regular, line, size_pt * pt_mm).advance;
+  return shape_markup(FontFace::regular, line, size_pt * mm_per_pt).advance;
 }
 
 // Greedy word wrap of each paragraph of `text` to `width` mm at `size_pt`, measured with the real

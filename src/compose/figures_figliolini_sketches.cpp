@@ -11,7 +11,6 @@
 #include <cmath>
 #include <vector>
 
-#include "compose/caption_text.hpp"
 #include "compose/figure_kit.hpp"
 #include "compose/figures.hpp"
 #include "geom/bresse.hpp"
@@ -32,12 +31,6 @@ namespace tx = geom::tractrix;
 // The points of an arc of radius r about c from angle t0 to t1 (radians, CCW): an angle mark.
 std::vector<Vec2> sketch_angle_arc(const Vec2& c, double r, double t0, double t1) {
   return sample([&](double t) { return Vec2(c + r * Vec2(std::cos(t), std::sin(t))); }, t0, t1, 90);
-}
-
-// The figure options with the caption's math runs kept on one line each.
-PlotOptions sketch_options(double width, double height, const std::string& caption,
-                           std::string title, int rows) {
-  return options(width, height, keep_math_together(caption), std::move(title), rows);
 }
 
 // A box around `points`, each widened by `pad`.
@@ -73,14 +66,13 @@ Figure figliolini_fig1(const FigureParams& p) {
   check_sketch_linear(p);
   const double a = get(p, "a"), s = get(p, "s");
   const auto r = geom::linear_drawbar(a, s);
-  Plot plot(sketch_options(
-      85, 105,
-      fmt::format("Fig. 1  Linear tractrix $T$ (dashed) traced by $B$ while $A$ runs "
-                  "up the $Y$ axis (the guide line); moving $l$ and fixed $λ$ "
-                  "centrodes, evolute $e$ of $λ$; drawbar $a$ = {} m, $A$ at "
-                  "$s$ = {} m from $A_0$",
-                  a, s),
-      "Figliolini 2023 Fig. 1", 3));
+  Plot plot(options(85, 105,
+                    fmt::format("Fig. 1  Linear tractrix $T$ (dashed) traced by $B$ while $A$ runs "
+                                "up the $Y$ axis (the guide line); moving $l$ and fixed $λ$ "
+                                "centrodes, evolute $e$ of $λ$; drawbar $a$ = {} m, $A$ at "
+                                "$s$ = {} m from $A_0$",
+                                a, s),
+                    "Figliolini 2023 Fig. 1", 3));
   SketchView v;
   v.take({-0.3 * a, -0.9 * a}, 0);
   v.take({3.0 * a, 2.4 * a}, 0);
@@ -123,17 +115,17 @@ Figure figliolini_fig2(const FigureParams& p) {
   const Vec2 P = geom::drawbar_point(r, xm * a, ym * a);
   const geom::EulerSavaryPoint es = geom::euler_savary_point(r, P);
   const double D = r.inflection_diameter;
-  Plot plot(sketch_options(
-      85, 112,
-      fmt::format("Fig. 2  Euler–Savary construction for the linear tractrix "
-                  "($a$ = {} m, $s$ = {} m): inflection circle ℐ through $A$ and the "
-                  "inflection pole $W$, return circle ℛ through the cuspidal pole "
-                  "$R ≡ Ω_λ$, both of diameter $Δ = |ρ_λ|$ = {:.3f} m, tangent to the "
-                  "centrodes at $I$; a body point $P$ at ({}$a$, {}$a$) in the "
-                  "drawbar's frame (origin $B$, $x$ along $BA$) with, on line $IP$, its "
-                  "inflection point $P′$ and its centre of curvature $Ω_P$ by eq. (35)",
-                  a, s, D, xm, ym),
-      "Figliolini 2023 Fig. 2", 3));
+  Plot plot(
+      options(85, 112,
+              fmt::format("Fig. 2  Euler–Savary construction for the linear tractrix "
+                          "($a$ = {} m, $s$ = {} m): inflection circle ℐ through $A$ and the "
+                          "inflection pole $W$, return circle ℛ through the cuspidal pole "
+                          "$R ≡ Ω_λ$, both of diameter $Δ = |ρ_λ|$ = {:.3f} m, tangent to the "
+                          "centrodes at $I$; a body point $P$ at ({}$a$, {}$a$) in the "
+                          "drawbar's frame (origin $B$, $x$ along $BA$) with, on line $IP$, its "
+                          "inflection point $P′$ and its centre of curvature $Ω_P$ by eq. (35)",
+                          a, s, D, xm, ym),
+              "Figliolini 2023 Fig. 2", 3));
   SketchView v;
   v.take(r.inflection_center, 0.5 * D + 0.1 * a);
   v.take(r.return_center, 0.5 * D + 0.1 * a);
@@ -194,12 +186,12 @@ Figure figliolini_circular_sketch(const FigureParams& p, const SketchCircularSpe
   const double phi = geom::rad(phi_deg);
   const auto r = geom::circular_drawbar(c, phi);
   const double gamma = c.gamma(phi);
-  Plot plot(sketch_options(85, 112,
-                           fmt::format("{}; $a$ = {} m, $r_A$ = {} m, $b$ = {:.3f} m, $φ$ = {}°, "
-                                       "$γ$ = {:.1f}°; $T$ and $λ$ drawn for $0 ≤ φ ≤$ {:g}°",
-                                       spec.caption, a, rA, c.b(), phi_deg, geom::deg(gamma),
-                                       std::max(180.0, phi_deg + 90)),
-                           spec.title, 3));
+  Plot plot(options(85, 112,
+                    fmt::format("{}; $a$ = {} m, $r_A$ = {} m, $b$ = {:.3f} m, $φ$ = {}°, "
+                                "$γ$ = {:.1f}°; $T$ and $λ$ drawn for $0 ≤ φ ≤$ {:g}°",
+                                spec.caption, a, rA, c.b(), phi_deg, geom::deg(gamma),
+                                std::max(180.0, phi_deg + 90)),
+                    spec.title, 3));
   SketchView v;
   // The sketch's view: O, A_0, B_0 and the configuration (the circles of A and b cut by it).
   for (const Vec2& q : {Vec2(0, 0), to_vec(c.A(0.0)), to_vec(c.B(0.0)), r.A, r.B, r.instant_center})

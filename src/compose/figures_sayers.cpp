@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "compose/caption_text.hpp"
 #include "compose/figure_kit.hpp"
 #include "compose/figures.hpp"
 #include "geom/solve.hpp"
@@ -40,7 +39,7 @@ std::vector<Vec2> in_ft(const std::vector<Vec2>& m) {
 // The plot options of a plan view in feet.
 PlotOptions sayers_options(double width, double height, std::string caption, std::string title,
                            int rows) {
-  PlotOptions o = options(width, height, keep_math_together(caption), std::move(title), rows);
+  PlotOptions o = options(width, height, std::move(caption), std::move(title), rows);
   o.x_label = "X [ft]";
   o.y_label = "Y [ft]";
   return o;

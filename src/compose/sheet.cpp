@@ -205,6 +205,8 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   for (const RunResult& r : runs)
     in.runs.push_back(SheetRun{r.name, r.style, &r.trajectory, &r.swept, &r.metrics,
                                choices.plan ? &r.check : nullptr, r.origin - t.origin});
+  std::vector<render::DxfBlock> blocks;
+  in.blocks = &blocks;
   render::Scene scene = template_drawing(in, style);
 
   render::Box box = render::world_bounds(scene);
@@ -233,8 +235,9 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   add_sheet_furniture(scene, in, page, placement, style);
 
   render::RenderOptions ro;
-  ro.units = t.units;                // DXF model space in the sheet's units
-  ro.dxf_split_by_role = {"paths"};  // each path on its own DXF layer (the CTR path can be frozen)
+  ro.units = t.units;                 // DXF model space in the sheet's units
+  ro.dxf_blocks = std::move(blocks);  // each drawn vehicle a BLOCK, inserted where it stands
+  ro.dxf_split_by_role = {"paths"};   // each path on its own DXF layer (the CTR path can be frozen)
   if (check.active) {
     // A sheet on a plan: its DXF in the plan's unit when that is metres or feet, so it drops onto
     // the plan; with pass_through, the plan's own line work too.

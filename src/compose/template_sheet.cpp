@@ -172,12 +172,24 @@ Scene template_drawing(const SheetInput& in, const Style& style) {
   add_track(paths, in.swept->outer_front_corner(side), "front_overhang_path");
 
   Layer& vehicles = scene.layer("vehicles");
-  for (double s : drawn_outlines(*in.trajectory, in.outline_s))
-    add_vehicle_outline(vehicles, in.trajectory->vehicle(), in.trajectory->at(s));
+  for (double s : drawn_outlines(*in.trajectory, in.outline_s)) {
+    const std::size_t first = vehicles.items.size();
+    const geom::VehicleState state = in.trajectory->at(s);
+    add_vehicle_outline(vehicles, in.trajectory->vehicle(), state);
+    if (in.blocks)
+      in.blocks->push_back(DxfBlock{fmt::format("OT_VEHICLE_{}", in.blocks->size() + 1), "vehicles",
+                                    first, vehicles.items.size() - first, state.front[0],
+                                    state.theta[0]});
+  }
 
   add_radii(scene, in);
   if (!in.runs.empty()) add_runs(scene, in.runs);
   if (in.plan) {
+    if (in.blocks)
+      for (DxfBlock& b : *in.blocks) {
+        b.insert = in.plan->to_plan(b.insert);
+        b.rotation += in.plan->to_plan.rotation;
+      }
     move_to_plan(scene, in.plan->to_plan);
     add_plan_results(scene, *in.plan, in.units);
   }

@@ -22,6 +22,7 @@
 #include "geom/trajectory.hpp"
 #include "io/units.hpp"
 #include "render/paper.hpp"
+#include "render/render.hpp"
 #include "render/scale.hpp"
 #include "render/scene.hpp"
 #include "render/style.hpp"
@@ -44,6 +45,9 @@ struct SheetInput {
   std::string version;              ///< the tool's version, for the title block
   const PlanCheck* plan = nullptr;  ///< a base plan and its conflicts, or a clearance alone
   std::vector<SheetRun> runs;       ///< the further runs ([[run]]), drawn after the vehicles
+  /// Output: each drawn vehicle outline as a DXF block (layer "vehicles"), inserted at the lead
+  /// point turned by the first unit's heading; in the drawing's final coordinates.
+  std::vector<render::DxfBlock>* blocks = nullptr;
 };
 
 /// The world-space part of the sheet (metres).

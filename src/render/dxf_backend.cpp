@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "io/units.hpp"
@@ -810,6 +811,54 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   }
   const std::string title_layer = layer_names.claim("title");
 
+  // Blocks: each usable one (its layer laid out item for item as in the source scene, only
+  // polylines and polygons in its range), with the items it covers.
+  struct PlannedBlock {
+    const DxfBlock* block;
+    std::size_t layer;
+    std::string name;
+  };
+  std::vector<PlannedBlock> blocks;
+  std::vector<std::vector<int>> block_of(scene.layers.size());  // per laid item: block or -1
+  {
+    NameSet block_names;
+    for (const DxfBlock& b : options.dxf_blocks) {
+      std::size_t li = scene.layers.size();
+      for (std::size_t i = 0; i < scene.layers.size(); ++i)
+        if (scene.layers[i].name == b.layer && scene.layers[i].space == Space::world) li = i;
+      const Layer* src = source.find(b.layer);
+      if (li == scene.layers.size() || !src || b.count == 0) continue;
+      const auto& items = scene.layers[li].items;
+      if (items.size() != src->items.size() || b.first + b.count > items.size()) continue;
+      bool plain = true;
+      for (std::size_t k = b.first; k < b.first + b.count; ++k)
+        plain = plain && (std::holds_alternative<Polyline>(items[k].shape) ||
+                          std::holds_alternative<Polygon>(items[k].shape));
+      if (!plain) continue;
+      if (block_of[li].empty()) block_of[li].assign(items.size(), -1);
+      bool free = true;
+      for (std::size_t k = b.first; k < b.first + b.count; ++k) free = free && block_of[li][k] < 0;
+      if (!free) continue;
+      for (std::size_t k = b.first; k < b.first + b.count; ++k)
+        block_of[li][k] = static_cast<int>(blocks.size());
+      blocks.push_back({&b, li, block_names.claim(dxf_name(b.name))});
+    }
+  }
+  // A world point in a block's local frame.
+  const auto to_local = [](const DxfBlock& b, const Vec2& p) {
+    const Vec2 d = p - b.insert;
+    const double c = std::cos(b.rotation), s = std::sin(b.rotation);
+    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  const auto local_item = [&](const DxfBlock& b, LaidItem item) {
+    if (auto* pl = std::get_if<Polyline>(&item.shape))
+      for (Vec2& p : pl->points) p = to_local(b, p);
+    if (auto* pg = std::get_if<Polygon>(&item.shape))
+      for (Ring& r : pg->rings)
+        for (Vec2& p : r) p = to_local(b, p);
+    return item;
+  };
+
   // The notes on the title layer, below the drawing.
   std::vector<std::pair<std::string, std::string>> notes;  // role, text
   if (!options.title.empty()) notes.emplace_back("title_text", options.title);
@@ -878,6 +927,7 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   const double arrow = style.role("radii_dimensions").arrow_mm * mm;
   dxf.writeDimStyle(dw, arrow, arrow / 2, arrow / 4, arrow / 4, arrow);
   dxf.writeBlockRecord(dw);
+  for (const PlannedBlock& b : blocks) dxf.writeBlockRecord(dw, b.name);
   dw.tableEnd();
   dw.sectionEnd();
 
@@ -886,10 +936,17 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
     dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
     dxf.writeEndBlock(dw, name);
   }
+  Painter painter(dxf, dw, style, u);
+  for (const PlannedBlock& b : blocks) {
+    dxf.writeBlock(dw, DL_BlockData(b.name, 0, 0.0, 0.0, 0.0));
+    const auto& items = scene.layers[b.layer].items;
+    for (std::size_t k = b.block->first; k < b.block->first + b.block->count; ++k)
+      painter.draw(local_item(*b.block, items[k]), dxf_layers[b.layer]);
+    dxf.writeEndBlock(dw, b.name);
+  }
   dw.sectionEnd();
 
   dw.sectionEntities();
-  Painter painter(dxf, dw, style, u);
   for (std::size_t i = 0; i < options.dxf_pass_through.size(); ++i) {
     const DxfPassThrough& p = options.dxf_pass_through[i];
     if (p.points.size() < 2) continue;
@@ -906,8 +963,20 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     if (scene.layers[i].space != Space::world) continue;
     const auto& items = scene.layers[i].items;
-    for (std::size_t k = 0; k < items.size(); ++k)
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const int bk = block_of[i].empty() ? -1 : block_of[i][k];
+      if (bk >= 0) {
+        const PlannedBlock& b = blocks[static_cast<std::size_t>(bk)];
+        if (k != b.block->first) continue;
+        const Vec2 at = u.point(b.block->insert);
+        dxf.writeInsert(dw,
+                        DL_InsertData(b.name, at.x(), at.y(), 0, 1, 1, 1,
+                                      degrees_0_360(b.block->rotation), 1, 1, 0, 0),
+                        DL_Attributes(dxf_layers[i], 256, -1, -1, "BYLAYER"));
+        continue;
+      }
       painter.draw(items[k], item_layers[i].empty() ? dxf_layers[i] : item_layers[i][k]);
+    }
   }
   for (std::size_t i = 0; i < notes.size(); ++i)
     painter.note(title_layer, notes[i].first, note_at[i], notes[i].second);

@@ -18,6 +18,11 @@
 // is colour 7, CONTINUOUS; each entity carries its role's colour, lineweight and linetype. A layer
 // named in RenderOptions::dxf_split_by_role becomes one DXF layer per role of its items, named
 // LAYER-ROLE (in order of first use), so each path of a sheet can be frozen on its own.
+// RenderOptions::dxf_blocks: a range of a world layer's items (a vehicle at one drawn position)
+// becomes a BLOCK defined in its local frame (insert point at the origin, unrotated) and one
+// INSERT at the insert point with the rotation, on that layer; the items are not repeated as
+// entities. Only ranges of polylines and polygons, on layers the layout passed through item for
+// item, are blocked; anything else is drawn as plain entities.
 // RenderOptions::dxf_pass_through (a base plan's own line work) comes first, on layers named as
 // given (made unique the same way), as LWPOLYLINEs with their bulges (arcs stay exact), colour,
 // linetype and lineweight BYLAYER.

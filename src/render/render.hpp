@@ -64,6 +64,19 @@ struct DxfPassThrough {
   bool closed = false;
 };
 
+/// DXF only: items `first` .. `first + count - 1` of the world layer `layer` written as one BLOCK
+/// `name`, defined in a local frame and INSERTed at `insert` (world metres) turned by `rotation`
+/// (radians CCW): e.g. a vehicle at one drawn position, so CAD can select, move or copy it whole.
+/// A block whose items are not all polylines and polygons, or whose layer the layout changed, is
+/// written as plain entities.
+struct DxfBlock {
+  std::string name;
+  std::string layer;
+  std::size_t first = 0, count = 0;
+  Vec2 insert{0.0, 0.0};
+  double rotation = 0;
+};
+
 struct RenderOptions {
   double dpi = 150;                     ///< PNG only; [min_dpi, max_dpi]
   std::string title;                    ///< PDF /Title; DXF: a TEXT on the "title" layer
@@ -76,6 +89,7 @@ struct RenderOptions {
   /// sheet's "paths": "paths-lead_path", the CTR path, on its own layer so CAD can freeze it).
   std::vector<std::string> dxf_split_by_role;
   std::vector<DxfPassThrough> dxf_pass_through;  ///< DXF only: drawn first, on their own layers
+  std::vector<DxfBlock> dxf_blocks;              ///< DXF only: item ranges written as BLOCKs
   /// PDF creation/modification date, seconds since 1970-01-01T00:00:00Z (>= 0). The caller
   /// chooses it (the CLI: SOURCE_DATE_EPOCH, io/source_date.hpp); the default is 2000-01-01 so
   /// that output never depends on the clock.

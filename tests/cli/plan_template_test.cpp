@@ -126,7 +126,7 @@ TEST_CASE("cli.plan_template.runs_reported_like_single_runs", "[cli]") {
   CHECK(plain.out.find("\"runs\"") == std::string::npos);
 }
 
-TEST_CASE("cli.plan_template.dxf_layers_and_degree_sign", "[cli]") {
+TEST_CASE("cli.plan_template.dxf_layers_blocks_and_degree_sign", "[cli]") {
   TempDir tmp;
   const std::string py = ezdxf_python();
   REQUIRE(!py.empty());
@@ -147,6 +147,11 @@ marks = sorted(e.plain_text() for e in msp.query("TEXT[layer=='labels']") if e.p
 assert marks == ["0\u00b0", "30\u00b0", "60\u00b0", "90\u00b0"], marks
 # The conflict label.
 assert "4.38 m" in [e.plain_text() for e in msp.query("TEXT[layer=='labels']")]
+# Every drawn vehicle is a BLOCK inserted where it stands, its outline exactly as drawn.
+inserts = msp.query("INSERT[layer=='vehicles']")
+assert len(inserts) >= 2 and not msp.query("LWPOLYLINE[layer=='vehicles']"), len(inserts)
+assert all(i.dxf.name.startswith("OT_VEHICLE_") for i in inserts)
+assert all(any(e.dxftype() == "LWPOLYLINE" for e in i.virtual_entities()) for i in inserts)
 print("ok")
 )");
   const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +

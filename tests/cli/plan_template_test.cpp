@@ -33,9 +33,9 @@ TEST_CASE("cli.plan_template.conflicts_match_shapely", "[cli]") {
   const std::string t = source_file(kTemplate);
   REQUIRE(run(tmp, {"analyze", t, "--json", "-o", tmp.path("a.json")}).code == 0);
   REQUIRE(run(tmp, {"envelope", t, "-o", tmp.path("e.geojson")}).code == 0);
-  const std::string json = slurp(tmp.path("a.json"));
-  CHECK(json.find("\"handle\": \"38\"") != std::string::npos);  // the south-west return
-  CHECK(json.find("\"clearance\": 0.5") != std::string::npos);
+  const std::string report = slurp(tmp.path("a.json"));
+  CHECK(report.find("\"handle\": \"38\"") != std::string::npos);  // the south-west return
+  CHECK(report.find("\"clearance\": 0.5") != std::string::npos);
   const std::string cmd =
       py + " " + shell_quote(source_file("tests/data/plan/check_conflicts.py")) + " " +
       shell_quote(tmp.path("e.geojson")) + " " + shell_quote(tmp.path("a.json")) + " " +

@@ -56,20 +56,20 @@ std::string check_case(const std::string& vehicle, const std::string& dxf) {
 }  // namespace
 
 TEST_CASE("cli.plan.wb67_crosses_the_12m_return", "[cli]") {
-  const std::string json = check_case("wb-67", "intersection-r12.dxf");
-  CHECK(json.find("\"handle\": \"38\"") != std::string::npos);  // the south-west return
-  CHECK(json.find("\"layer\": \"KERB\"") != std::string::npos);
+  const std::string report = check_case("wb-67", "intersection-r12.dxf");
+  CHECK(report.find("\"handle\": \"38\"") != std::string::npos);  // the south-west return
+  CHECK(report.find("\"layer\": \"KERB\"") != std::string::npos);
 }
 
 TEST_CASE("cli.plan.su30_crosses_the_12m_return", "[cli]") {
-  const std::string json = check_case("su-30", "intersection-r12.dxf");
-  CHECK(json.find("\"handle\": \"38\"") != std::string::npos);
+  const std::string report = check_case("su-30", "intersection-r12.dxf");
+  CHECK(report.find("\"handle\": \"38\"") != std::string::npos);
 }
 
 TEST_CASE("cli.plan.both_fit_the_50m_returns", "[cli]") {
   for (const char* v : {"wb-67", "su-30"}) {
-    const std::string json = check_case(v, "intersection-r50.dxf");
-    CHECK(json.find("\"conflicts\": []") != std::string::npos);
+    const std::string report = check_case(v, "intersection-r50.dxf");
+    CHECK(report.find("\"conflicts\": []") != std::string::npos);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 
 #include "render/cairo_backend.hpp"
@@ -108,6 +109,10 @@ struct Checker {
     positive(s.radius, "radius");
     finite(s.start, "start angle");
     finite(s.end, "end angle");
+    // Cairo flattens an arc into segments in proportion to its span: a span of 1e300 rad never
+    // ended (fuzzing, fuzz/open/render/arc-timeout). More than one turn draws nothing new.
+    if (!(std::abs(s.end - s.start) <= 2 * std::numbers::pi * (1 + 1e-12)))
+      fail(fmt::format("arc spans more than one turn ({} to {} rad)", s.start, s.end));
   }
   void text(const std::string& t) const {
     // Cairo refuses malformed UTF-8 by throwing mid-drawing, and SVG would be invalid XML.
@@ -135,6 +140,10 @@ struct Checker {
     rings(s.rings);
     finite(s.angle, "hatch angle");
     positive(s.spacing_mm, "hatch spacing (mm)");
+    // The backends draw (page extent / spacing) lines: a subnormal spacing would never end.
+    // Finer than 0.05 mm (500 lines per inch) is a solid fill on any printer.
+    if (s.spacing_mm < 0.05)
+      fail(fmt::format("hatch spacing must be at least 0.05 mm (got {} mm)", s.spacing_mm));
   }
 };
 

@@ -361,3 +361,21 @@ TEST_CASE("render.output.text_that_is_not_utf8_is_refused_before_drawing") {
   fine.layer("notes", Space::paper).add(Text{{10, 10}, "R\xe2\x82\x81 = 12 m \xc2\xb0"}, "caption");
   CHECK_NOTHROW(validate(fine, default_style()));
 }
+
+TEST_CASE("render.output.runaway_arcs_and_hatches_are_refused_before_drawing") {
+  // Fuzzing: an arc spanning 1e300 rad kept Cairo flattening it (fuzz/open/render/arc-timeout);
+  // a subnormal hatch spacing would draw page-extent / spacing lines.
+  Scene arc;
+  arc.layer("a", Space::paper).add(Arc{{10, 10}, 5, 0, 1e300}, "curve");
+  CHECK_THROWS_WITH(validate(arc, default_style()), Contains("arc spans more than one turn"));
+  Scene turn;
+  turn.layer("a", Space::paper).add(Arc{{10, 10}, 5, 1, 1 + 2 * 3.141592653589793}, "curve");
+  CHECK_NOTHROW(validate(turn, default_style()));
+  Scene hatch;
+  Hatch h;
+  h.rings = {{{0, 0}, {10, 0}, {10, 10}}};
+  h.spacing_mm = 5e-324;
+  hatch.layer("h", Space::paper).add(h, "curve");
+  CHECK_THROWS_WITH(validate(hatch, default_style()),
+                    Contains("hatch spacing must be at least 0.05 mm"));
+}

@@ -352,13 +352,19 @@ TEST_CASE("render.output.text_that_is_not_utf8_is_refused_before_drawing") {
   for (const std::string bad :
        {"\xff", "ok \xc3", "\xed\xa0\x80", "\xc0\xaf", "\xf4\x90\x80\x80"}) {
     Scene scene;
-    scene.layer("notes", Space::paper).add(Text{{10, 10}, bad}, "caption");
+    Text t;
+    t.anchor = {10, 10};
+    t.text = bad;
+    scene.layer("notes", Space::paper).add(t, "caption");
     for (Format f : {Format::pdf, Format::svg, Format::png, Format::dxf})
       CHECK_THROWS_WITH(render_to_memory(scene, default_style(), page, Placement{}, f, {}),
                         Contains("text is not well-formed UTF-8"));
   }
   Scene fine;
-  fine.layer("notes", Space::paper).add(Text{{10, 10}, "R\xe2\x82\x81 = 12 m \xc2\xb0"}, "caption");
+  Text ok;
+  ok.anchor = {10, 10};
+  ok.text = "R\xe2\x82\x81 = 12 m \xc2\xb0";
+  fine.layer("notes", Space::paper).add(ok, "caption");
   CHECK_NOTHROW(validate(fine, default_style()));
 }
 

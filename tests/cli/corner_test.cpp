@@ -83,12 +83,12 @@ TEST_CASE("cli.corner.table_and_units") {
   REQUIRE(m.code == 0);
   CHECK_THAT(m.out, Catch::Contains("narrowest equal lanes: "));
   CHECK_THAT(m.out, Catch::Contains("exit, backing (m)"));
-  const auto ft =
+  const auto feet =
       run(tmp, {"corner", "--vehicle", bus, "--angle", "120", "--units", "ft", "--json"});
   const auto me = run(tmp, {"corner", "--vehicle", bus, "--angle", "120", "--json"});
-  REQUIRE(ft.code == 0);
-  CHECK_THAT(ft.out, Catch::Contains("\"units\": \"ft\""));
-  CHECK(json_number_deep(ft.out, "lane_width") * 0.3048 ==
+  REQUIRE(feet.code == 0);
+  CHECK_THAT(feet.out, Catch::Contains("\"units\": \"ft\""));
+  CHECK(json_number_deep(feet.out, "lane_width") * 0.3048 ==
         Approx(json_number_deep(me.out, "lane_width")).epsilon(1e-14));
 }
 

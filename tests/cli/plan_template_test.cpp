@@ -13,6 +13,17 @@ using namespace offtrack::test;
 
 namespace {
 
+/// Runs tmp/check.py with `py` on tmp/t.dxf; the check passes when the script exits 0 (its output
+/// is shown when it does not).
+void check_dxf_with_python(const TempDir& tmp, const std::string& py) {
+  const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +
+                          shell_quote(tmp.path("t.dxf")) + " > " +
+                          shell_quote(tmp.path("out.txt")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("out.txt")));
+  CHECK(status == 0);
+}
+
 const std::string kTemplate = "templates/plan/wb-67-intersection.toml";
 
 std::string ezdxf_python() {
@@ -89,12 +100,7 @@ assert 611960 < min(xs) and 612005 < max(xs) < 612010, (min(xs), max(xs))
 assert 4809950 < min(ys) and 4810000 < max(ys) < 4810005, (min(ys), max(ys))
 print("ok")
 )");
-  const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +
-                          shell_quote(tmp.path("t.dxf")) + " > " +
-                          shell_quote(tmp.path("out.txt")) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  INFO(slurp(tmp.path("out.txt")));
-  CHECK(status == 0);
+  check_dxf_with_python(tmp, py);
 }
 
 TEST_CASE("cli.plan_template.runs_reported_like_single_runs", "[cli]") {
@@ -154,12 +160,7 @@ assert all(i.dxf.name.startswith("OT_VEHICLE_") for i in inserts)
 assert all(any(e.dxftype() == "LWPOLYLINE" for e in i.virtual_entities()) for i in inserts)
 print("ok")
 )");
-  const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +
-                          shell_quote(tmp.path("t.dxf")) + " > " +
-                          shell_quote(tmp.path("out.txt")) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  INFO(slurp(tmp.path("out.txt")));
-  CHECK(status == 0);
+  check_dxf_with_python(tmp, py);
 }
 
 TEST_CASE("cli.plan_template.dxf_passes_the_plan_through", "[cli]") {

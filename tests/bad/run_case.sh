@@ -6,8 +6,8 @@
 #    error" unless the exit code is 3,
 #  - that stdout holds no "nan"/"inf",
 #  - that nothing was written: the directory holds the same entries as before the run.
-# The run is limited to 60 s and 4 GiB of address space, so a runaway fails the case instead
-# of exhausting the machine.
+# The run is limited to 60 s and 4 GiB of address space (4 GiB resident under ASan), so a runaway
+# fails the case instead of exhausting the machine.
 # usage: run_case.sh OFFTRACK FILES_DIR EXIT FRAGMENT SETUP ARGS...
 set -u
 offtrack=$1 files=$2 expected=$3 fragment=$4 setup=$5
@@ -18,7 +18,14 @@ cp -R "$files"/. "$dir"/
 cd "$dir" || exit 99
 if [ -n "$setup" ]; then sh -c "$setup" || { echo "setup failed: $setup"; exit 1; }; fi
 before=$(ls -A | sort)
-( ulimit -v 4194304; exec timeout 60 "$offtrack" "$@" ) >stdout.txt 2>stderr.txt </dev/null
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  # Under AddressSanitizer (tools/sanitize.sh) the address-space limit cannot apply: ASan reserves
+  # terabytes of shadow space at start. Its own resident-memory limit stands in for it.
+  ( ASAN_OPTIONS="$ASAN_OPTIONS:hard_rss_limit_mb=4096" exec timeout 60 "$offtrack" "$@" ) \
+    >stdout.txt 2>stderr.txt </dev/null
+else
+  ( ulimit -v 4194304; exec timeout 60 "$offtrack" "$@" ) >stdout.txt 2>stderr.txt </dev/null
+fi
 code=$?
 after=$(ls -A | grep -v -x -e stdout.txt -e stderr.txt | sort)
 fail=0

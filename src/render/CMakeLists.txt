@@ -8,6 +8,7 @@ set(OFFTRACK_RENDER_SOURCES
     colour_map.cpp
     contour.cpp
     dxf_backend.cpp
+    far_arc.cpp
     layout.cpp
     paper.cpp
     plot.cpp

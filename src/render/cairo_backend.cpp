@@ -6,6 +6,7 @@
 // be given in mm and text sizes in mm (pt x 25.4/72).
 #include "render/cairo_backend.hpp"
 
+#include "render/far_arc.hpp"
 #include "render/math_text.hpp"
 #include "render/text_metrics.hpp"
 
@@ -325,6 +326,7 @@ class CairoPainter {
   void operator()(const Circle& c) {
     const Vec2 q = f_.map(c.centre);
     const double r = f_.length(c.radius);
+    if (const View v = view(); r > far_radius_factor * v.half_diagonal) return far_circle(q, r, v);
     const auto build = [&] {
       cairo_new_path(cr_);
       cairo_arc(cr_, q.x(), q.y(), r, 0, 2 * geom::pi);
@@ -332,8 +334,7 @@ class CairoPainter {
     };
     if (s_->hatch) {
       // Hatching clips to a polygon; a 0.01 mm chord error is invisible at any scale.
-      const double tol = 0.01;
-      const int n = std::max(16, static_cast<int>(std::ceil(geom::pi / std::acos(1 - tol / r))));
+      const int n = circle_polygon_sides(r, 0.01);
       std::vector<Ring> ring(1);
       for (int i = 0; i < n; ++i)
         ring[0].push_back(c.centre + c.radius * geom::unit(2 * geom::pi * i / n));
@@ -346,8 +347,15 @@ class CairoPainter {
   void operator()(const Arc& a) {
     const Vec2 q = f_.map(a.centre);
     const double r = f_.length(a.radius);
+    const bool full = std::abs(a.end - a.start) >= 2 * geom::pi;
     cairo_new_path(cr_);
-    if (std::abs(a.end - a.start) >= 2 * geom::pi) {
+    if (const View v = view(); r > far_radius_factor * v.half_diagonal) {
+      // far_arc.hpp: Cairo's arc would not finish; the part that can show, as a polyline.
+      // Cairo's angles are the paper's negated (y down), as for cairo_arc below.
+      const double t0 = full ? 0.0 : -a.start, t1 = full ? 2 * geom::pi : -a.end;
+      for (const Ring& piece : far_arc_pieces(q, r, t0, t1, v.disc, far_arc_sagitta_mm))
+        path(piece, false);
+    } else if (full) {
       cairo_arc(cr_, q.x(), q.y(), r, 0, 2 * geom::pi);
       cairo_close_path(cr_);
     } else if (a.end >= a.start) {  // CCW on paper = decreasing angle in y-down Cairo space
@@ -440,8 +448,66 @@ class CairoPainter {
   void operator()(const Hatch& h) { hatch(cr_, f_, h.rings, h.rule, h.angle, h.spacing_mm, *s_); }
 
  private:
-  /// Paper mm -> Cairo user space.
+  /// Paper mm -> Cairo user space (and back: the flip is its own inverse).
   Vec2 paper(const Vec2& p) const { return {p.x(), f_.page_height_mm - p.y()}; }
+
+  /// What far_arc.hpp needs of the page (the clip's extents, Cairo user space): its half-diagonal
+  /// (the far-radius threshold) and the disc that holds all ink that can show, the page grown by
+  /// the line width (a line wider than the page counts as wide as the page) and 1 mm.
+  struct View {
+    double half_diagonal;
+    ViewDisc disc;
+  };
+  View view() const {
+    double x0, y0, x1, y1;
+    cairo_clip_extents(cr_, &x0, &y0, &x1, &y1);
+    const double half = 0.5 * std::hypot(x1 - x0, y1 - y0);
+    return {
+        half,
+        {Vec2(0.5 * (x0 + x1), 0.5 * (y0 + y1)), half + std::min(s_->line_width_mm, 2 * half) + 1}};
+  }
+
+  /// A path through `points` (Cairo user space).
+  void path(const Ring& points, bool closed) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (i == 0)
+        cairo_move_to(cr_, points[i].x(), points[i].y());
+      else
+        cairo_line_to(cr_, points[i].x(), points[i].y());
+    }
+    if (closed) cairo_close_path(cr_);
+  }
+
+  /// A circle of far radius (far_arc.hpp) at `q`, radius `r` (Cairo user space, mm): filled and
+  /// hatched over its inside within the view (all of the view when it holds the view), its
+  /// outline stroked where it passes the view; the treatment of closed_shape().
+  void far_circle(const Vec2& q, double r, const View& v) {
+    const FarDisc disc = far_disc(q, r, v.disc, far_arc_sagitta_mm);
+    if (disc.cover == FarDisc::Cover::none) return;
+    std::vector<Ring> inside(1);  // paper mm, for hatch() through a paper-space frame
+    if (disc.cover == FarDisc::Cover::all) {
+      const Vec2 o = v.disc.centre, e(v.disc.reach, v.disc.reach);
+      inside[0] = {o - e, Vec2(o.x() + e.x(), o.y() - e.y()), o + e,
+                   Vec2(o.x() - e.x(), o.y() + e.y())};
+    } else {
+      inside[0] = disc.interior;
+    }
+    for (Vec2& p : inside[0]) p = paper(p);
+    const Frame on_paper{f_.page_height_mm, f_.placement, Space::paper};
+    if (s_->fill) {
+      rings_path(cr_, on_paper, inside);
+      set_rule(cr_, FillRule::nonzero);
+      set_colour(cr_, *s_->fill);
+      cairo_fill(cr_);
+    }
+    if (s_->hatch)
+      hatch(cr_, on_paper, inside, FillRule::nonzero, s_->hatch->angle, s_->hatch->spacing_mm, *s_);
+    if (disc.cover == FarDisc::Cover::part) {
+      cairo_new_path(cr_);
+      path(disc.outline, false);
+      stroke(cr_, *s_);
+    }
+  }
 
   cairo_t* cr_;
   const Style& style_;

@@ -8,6 +8,8 @@
 // the counter's final value at the end.
 #include "render/dxf_backend.hpp"
 
+#include "render/far_arc.hpp"
+
 #include <dxflib/dl_dxf.h>
 #include <dxflib/dl_writer_ascii.h>
 #include <fmt/format.h>
@@ -315,9 +317,7 @@ std::vector<Segment> hatch_segments(const std::vector<Ring>& rings, FillRule rul
 /// A circle as a polygon whose chords stray at most `tol` from it (same units as `r`).
 Ring circle_ring(const Vec2& c, double r, double r_mm) {
   const double tol = 0.01;  // mm on paper, as the Cairo backend
-  const int n =
-      r_mm > tol ? std::max(16, static_cast<int>(std::ceil(geom::pi / std::acos(1 - tol / r_mm))))
-                 : 16;
+  const int n = circle_polygon_sides(r_mm, tol);
   Ring ring;
   for (int i = 0; i < n; ++i) ring.push_back(c + r * geom::unit(2 * geom::pi * i / n));
   return ring;

@@ -110,7 +110,8 @@ struct Checker {
     finite(s.start, "start angle");
     finite(s.end, "end angle");
     // Cairo flattens an arc into segments in proportion to its span: a span of 1e300 rad never
-    // ended (fuzzing, fuzz/open/render/arc-timeout). More than one turn draws nothing new.
+    // ended. More than one turn draws nothing new. (A radius huge on paper is the backends' part:
+    // render/far_arc.hpp, fuzz/regressions/render/arc-timeout.)
     if (!(std::abs(s.end - s.start) <= 2 * std::numbers::pi * (1 + 1e-12)))
       fail(fmt::format("arc spans more than one turn ({} to {} rad)", s.start, s.end));
   }

@@ -194,6 +194,10 @@ void add_common(CLI::App* app, BicycleOptions& o) {
   app->add_option("--params", o.params, "bicycle parameter file (TOML; default Wang 2016 Table 1)");
   app->add_flag("--json", o.json, "print JSON instead of a table");
   app->add_option("-o,--output", o.output, "output file ('-' or absent: standard output)");
+  // `bicycle` holds the --strict every command has (cli/main.cpp); options this subcommand does
+  // not know fall through to it, so `bicycle pitch --strict` works as `bicycle --strict pitch`.
+  app->fallthrough();
+  app->footer("--strict (exit 1 when the input draws a warning) may follow the subcommand.");
 }
 
 Command add_bicycle(CLI::App& parent) {

@@ -67,7 +67,13 @@ std::map<std::string, std::string> title_fields(const std::vector<std::string>& 
                       near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)),
           "keys: " + list);
     }
-    out[key] = kv.substr(eq + 1);
+    const std::string value = kv.substr(eq + 1);
+    // Else the scene check refuses it later, naming only the title block's item.
+    if (!render::well_formed_utf8(value))
+      throw io::InputError(
+          {}, "--set", fmt::format("the value of title field '{}' is not well-formed UTF-8", key),
+          "give the text in UTF-8 (check the terminal's or script's encoding)");
+    out[key] = value;
   }
   return out;
 }

@@ -72,7 +72,7 @@ Path::Path(Pose start, std::vector<Segment> segments)
               std::isfinite(start_.heading),
           "path: start pose must be finite");
   require(!segments_.empty(), "path: a path needs at least one segment");
-  poses_.push_back(start_);
+  poses_.assign(1, start_);
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     const Segment& seg = segments_[i];
     require(std::isfinite(seg.length) && seg.length > 0,

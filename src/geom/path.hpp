@@ -73,6 +73,8 @@ Pose advance(const Pose& start, const Segment& seg, double u);
 
 class Path {
  public:
+  /// No segments: length 0 and only the start pose (0, 0, heading 0), segment_start_pose(0); at()
+  /// needs a segment. (io's path files that follow a plan hold one until io::resolve.)
   Path() = default;
   /// Throws std::invalid_argument on a non-finite start, an empty segment list, or a segment with a
   /// non-finite or non-positive length or non-finite curvature.
@@ -102,7 +104,7 @@ class Path {
   Pose start_;
   std::vector<Segment> segments_;
   std::vector<double> starts_{0.0};  ///< size()+1 cumulative arc lengths
-  std::vector<Pose> poses_;          ///< size()+1 poses at the segment boundaries
+  std::vector<Pose> poses_{Pose{}};  ///< size()+1 poses at the segment boundaries
 };
 
 }  // namespace offtrack::geom

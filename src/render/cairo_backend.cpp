@@ -405,6 +405,10 @@ class CairoPainter {
 
   void operator()(const GlyphRun& g) {
     if (g.glyphs.empty() || !s_->text_colour.visible()) return;
+    // A world point beyond 1.8e305 m at 1:1 maps past 1.8e308 mm, to infinity: that text lies
+    // beyond every page, and translating to it would leave Cairo in an error state (a singular
+    // matrix) that fails the whole drawing (fuzzing: fuzz/regressions/render/text-at-infinity).
+    if (!(std::isfinite(g.origin.x()) && std::isfinite(g.origin.y()))) return;
     Saved saved(cr_);
     const Vec2 o = paper(g.origin);
     cairo_translate(cr_, o.x(), o.y());

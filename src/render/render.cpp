@@ -42,9 +42,6 @@ void validate_dpi(double dpi, const PageSetup& page, const std::string& key) {
                          "lower the DPI or use PDF/SVG");
 }
 
-namespace {
-
-/// True when `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, <= U+10FFFF).
 bool well_formed_utf8(const std::string& s) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
   const std::size_t n = s.size();
@@ -75,6 +72,8 @@ bool well_formed_utf8(const std::string& s) {
   }
   return true;
 }
+
+namespace {
 
 struct Checker {
   const std::string& where;

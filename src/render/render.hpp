@@ -113,6 +113,11 @@ std::string render_to_memory(const Scene& scene, const Style& style, const PageS
 Layout lay_out_checked(const Scene& scene, const Style& style, const PageSetup& page,
                        const Placement& placement);
 
+/// True when `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing past
+/// U+10FFFF): what texts of a scene must be. Callers with text from the user check it there, to
+/// name where it came from.
+bool well_formed_utf8(const std::string& s);
+
 /// Checks that every item of `scene` can be drawn with `style` (finite, positive sizes, well-formed
 /// UTF-8 texts); throws std::invalid_argument naming the layer, item index and problem.
 void validate(const Scene& scene, const Style& style);

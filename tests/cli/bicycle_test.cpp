@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "run.hpp"
 
@@ -66,6 +67,35 @@ TEST_CASE("cli.bicycle.constraints_json") {
   const auto t = run(tmp, {"bicycle", "constraints", "--roll-deg", "10", "--steer-deg", "20"});
   REQUIRE(t.code == 0);
   CHECK_THAT(t.out, Catch::Contains("A(x), rows eqs. (5)-(10)"));
+}
+
+TEST_CASE("cli.bicycle.strict_after_the_subcommand") {
+  // --strict (every command's: exit 1 on a warning about the input) is `bicycle`'s option; it is
+  // accepted after `pitch` or `constraints` too, where users write it. Nothing here warns: exit 0
+  // and the same output as without it.
+  TempDir tmp;
+  for (const char* sub : {"pitch", "constraints"}) {
+    INFO(sub);
+    const auto plain = run(tmp, {"bicycle", sub, "--roll-deg", "5", "--steer-deg", "10"});
+    REQUIRE(plain.code == 0);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"bicycle", sub, "--roll-deg", "5", "--steer-deg", "10",
+                                   "--strict"},
+          std::vector<std::string>{"bicycle", sub, "--strict", "--roll-deg", "5", "--steer-deg",
+                                   "10"},
+          std::vector<std::string>{"bicycle", "--strict", sub, "--roll-deg", "5", "--steer-deg",
+                                   "10"}}) {
+      const auto r = run(tmp, args);
+      INFO("stderr: " << r.err);
+      CHECK(r.code == 0);
+      CHECK(r.out == plain.out);
+    }
+  }
+  // An option neither knows is still a usage error.
+  const auto bogus =
+      run(tmp, {"bicycle", "pitch", "--roll-deg", "0", "--steer-deg", "0", "--strictly"});
+  CHECK(bogus.code == 2);
+  CHECK_THAT(bogus.err, Catch::Contains("--strictly"));
 }
 
 TEST_CASE("cli.bicycle.bad_input_exits_2") {

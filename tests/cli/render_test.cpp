@@ -620,6 +620,19 @@ TEST_CASE("cli.render.title_fields_from_template_and_set") {
              tmp.path("x.pdf"));
   expect_bad(tmp, {"render", t, "--set", "project", "-o", tmp.path("x.pdf")},
              {"option '--set': expected KEY=VALUE, got 'project'"}, tmp.path("x.pdf"));
+  // Malformed UTF-8 (a Latin-1 'e' acute, an overlong '/') is refused at the option, naming the
+  // field; before, the scene check refused it naming only "layer 'title_block' item 28". (Not a
+  // tests/bad row: CMake's file(STRINGS) splits that table's lines at such bytes.)
+  for (const auto& [value, field] :
+       {std::pair{"drawn_by=Ren\xe9", "drawn_by"}, std::pair{"drawing=C\xc0\xaf/x", "drawing"}}) {
+    INFO(field);
+    expect_bad(
+        tmp, {"render", t, "--set", value, "-o", tmp.path("x.pdf")},
+        {fmt::format("option '--set': the value of title field '{}' is not well-formed UTF-8",
+                     field),
+         "hint: give the text in UTF-8"},
+        tmp.path("x.pdf"));
+  }
 }
 
 TEST_CASE("cli.render.draft_grid_does_not_change_the_fit") {

@@ -131,3 +131,17 @@ TEST_CASE("geom.path.rejects_bad_segments") {
   CHECK_THROWS_WITH(make_spiral(5, INFINITY, INFINITY, true), Catch::Contains("finite"));
   CHECK_THROWS_WITH(Path({{0, 0}, 0}, {}), Catch::Contains("at least one"));
 }
+
+TEST_CASE("geom.path.default_path_has_its_start_pose") {
+  // A path with no segments (a path file that follows a plan, before io::resolve) keeps the
+  // size() + 1 boundary poses: its start. Found by fuzzing
+  // (fuzz/regressions/path/follow-unresolved).
+  const Path p;
+  CHECK(p.size() == 0);
+  CHECK(p.length() == 0);
+  CHECK(p.segment_start(0) == 0);
+  const Pose& start = p.segment_start_pose(0);
+  CHECK(start.position.x() == 0);
+  CHECK(start.position.y() == 0);
+  CHECK(start.heading == 0);
+}

@@ -368,9 +368,31 @@ TEST_CASE("render.output.text_that_is_not_utf8_is_refused_before_drawing") {
   CHECK_NOTHROW(validate(fine, default_style()));
 }
 
+TEST_CASE("render.output.text_mapped_past_the_number_range_is_not_drawn") {
+  // Fuzzing (fuzz/regressions/render/text-at-infinity): a world text at 1e306 m is at infinity on
+  // paper at 1:1; Cairo's translation to it left a singular matrix and failed the whole drawing.
+  // Such text is beyond every page: the rest of the drawing is made.
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  Scene scene;
+  Text far;
+  far.anchor = {1e306, -1e306};
+  far.text = "far";
+  Layer& world = scene.layer("world", Space::world);
+  world.add(far, "caption");
+  world.add(Polyline{{{0, 0}, {0.05, 0.05}}, false}, "curve");
+  const Placement pl{Scale::metric(1), {0, 0}, {148.5, 105}};
+  for (Format f : {Format::pdf, Format::svg, Format::png}) {
+    INFO(static_cast<int>(f));
+    std::string bytes;
+    CHECK_NOTHROW(bytes = render_to_memory(scene, default_style(), page, pl, f, {}));
+    CHECK(bytes.size() > 100);
+  }
+}
+
 TEST_CASE("render.output.runaway_arcs_and_hatches_are_refused_before_drawing") {
-  // Fuzzing: an arc spanning 1e300 rad kept Cairo flattening it (fuzz/open/render/arc-timeout);
-  // a subnormal hatch spacing would draw page-extent / spacing lines.
+  // Fuzzing: an arc spanning 1e300 rad kept Cairo flattening it
+  // (fuzz/regressions/render/arc-timeout had that and a far radius, render/far_arc.hpp); a
+  // subnormal hatch spacing would draw page-extent / spacing lines.
   Scene arc;
   arc.layer("a", Space::paper).add(Arc{{10, 10}, 5, 0, 1e300}, "curve");
   CHECK_THROWS_WITH(validate(arc, default_style()), Contains("arc spans more than one turn"));

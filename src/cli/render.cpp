@@ -72,7 +72,7 @@ std::map<std::string, std::string> title_fields(const std::vector<std::string>& 
     if (!render::well_formed_utf8(value))
       throw io::InputError(
           {}, "--set", fmt::format("the value of title field '{}' is not well-formed UTF-8", key),
-          "give the text in UTF-8 (check the terminal's or script's encoding)");
+          "give the text in UTF-8; check the encoding of the terminal or script");
     out[key] = value;
   }
   return out;

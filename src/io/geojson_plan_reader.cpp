@@ -97,9 +97,11 @@ Plan read_geojson_plan(const std::string& file, const std::string& text,
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number past the double range (1e400): fuzzing,
+    // fuzz/regressions/plan/number-overflow, was an uncaught exception.
     throw InputError(where, "", fmt::format("plan '{}' is not valid JSON: {}", file, e.what()),
-                     "check the file with a JSON validator");
+                     "check the file with a JSON validator; numbers must be below 1.8e308");
   }
   Plan plan;
   plan.file = file;

@@ -249,7 +249,11 @@ void hatch_lines(cairo_t* cr, double page_height, double angle, double spacing, 
   const double k0 = std::ceil(tmin / spacing), k1 = std::floor(tmax / spacing);
   if (k1 - k0 > 200000) throw std::invalid_argument("hatch too dense (more than 200000 lines)");
   cairo_new_path(cr);
-  for (double k = k0; k <= k1; ++k) {
+  // Counted, not `++k` on a double: from 2^53 on that would not advance (an extent of 1e300 mm).
+  if (!(k1 >= k0)) return;  // no line crosses (or extents at infinity)
+  const auto lines = static_cast<long long>(k1 - k0);
+  for (long long i = 0; i <= lines; ++i) {
+    const double k = k0 + static_cast<double>(i);
     const Vec2 a = k * spacing * n + umin * d, b = k * spacing * n + umax * d;
     cairo_move_to(cr, a.x(), page_height - a.y());
     cairo_line_to(cr, b.x(), page_height - b.y());

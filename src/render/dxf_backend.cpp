@@ -286,8 +286,11 @@ std::vector<Segment> hatch_segments(const std::vector<Ring>& rings, FillRule rul
     int winding;
   };
   std::vector<Crossing> xs;
-  for (double k = k0; k <= k1; ++k) {
-    const double t = k * spacing;
+  // Counted, not `++k` on a double: from 2^53 on that would not advance (rings at 1e300 mm).
+  if (!(k1 >= k0)) return out;  // no line crosses (or rings at infinity)
+  const auto lines = static_cast<long long>(k1 - k0);
+  for (long long line = 0; line <= lines; ++line) {
+    const double t = (k0 + static_cast<double>(line)) * spacing;
     xs.clear();
     for (const Ring& r : rings) {
       if (r.size() < 2) continue;

@@ -179,9 +179,13 @@ class Grid {
     r_.ink = std::move(out);
   }
 
-  /// Calls f(x, y) for every cell whose centre is inside the rectangle `rect` (frame) at `pose`.
+  /// Calls f(x, y) for every cell whose centre is inside the rectangle `rect` (frame) at `pose`,
+  /// and returns true; or, when the rectangle's box reaches more than the raster's own size
+  /// beyond it (no label or leader near the page does; a dimension label 1e143 mm away overflowed
+  /// the cell numbers and walked for ever: fuzzing, fuzz/regressions/render/dimension-timeout),
+  /// returns false after calling f for its cells on the raster only if `on_raster`, else for none.
   template <class F>
-  void cells(const Rect& rect, const Pose& pose, F f) const {
+  bool cells(const Rect& rect, const Pose& pose, F f, bool on_raster = false) const {
     const Ring q = rect_ring(rect, pose);
     double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
     for (const Vec2& p : q) {
@@ -189,9 +193,16 @@ class Grid {
       y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
     }
     const double k = r_.px_per_mm;
-    const int cx0 = static_cast<int>(std::floor(x0 * k)), cx1 = static_cast<int>(std::ceil(x1 * k));
-    const int cy0 = static_cast<int>(std::floor((h_ - y1) * k));
-    const int cy1 = static_cast<int>(std::ceil((h_ - y0) * k));
+    const double fx0 = std::floor(x0 * k), fx1 = std::ceil(x1 * k);
+    const double fy0 = std::floor((h_ - y1) * k), fy1 = std::ceil((h_ - y0) * k);
+    const double w = r_.width, h = r_.height;
+    const bool near = fx0 >= -w && fx1 <= 2 * w && fy0 >= -h && fy1 <= 2 * h;
+    if (!near && !on_raster) return false;
+    // Near: the box as it is; far: the box within the raster (also for a NaN corner).
+    const auto cell = [&](double v, double hi) {
+      return static_cast<int>(near ? v : v >= 0 ? std::min(v, hi - 1) : 0.0);
+    };
+    const int cx0 = cell(fx0, w), cx1 = cell(fx1, w), cy0 = cell(fy0, h), cy1 = cell(fy1, h);
     const double c = std::cos(pose.rotation), s = std::sin(pose.rotation);
     for (int cy = cy0; cy <= cy1; ++cy)
       for (int cx = cx0; cx <= cx1; ++cx) {
@@ -200,11 +211,15 @@ class Grid {
         const double fx = c * d.x() + s * d.y(), fy = -s * d.x() + c * d.y();
         if (fx >= rect.x0 && fx <= rect.x1 && fy >= rect.y0 && fy <= rect.y1) f(cx, cy);
       }
+    return near;
   }
 
+  /// Inked cells under the rectangle; cells off the raster count as ink. A rectangle too far off
+  /// to walk (cells()) counts as kFarCovered: more than any label-sized rectangle near the page.
   int covered(const Rect& rect, const Pose& pose) const {
+    static constexpr int kFarCovered = 1 << 16;
     int n = 0;
-    cells(rect, pose, [&](int x, int y) { n += r_.at(x, y) ? 1 : 0; });
+    if (!cells(rect, pose, [&](int x, int y) { n += r_.at(x, y) ? 1 : 0; })) return kFarCovered;
     return n;
   }
 
@@ -222,9 +237,12 @@ class Grid {
   }
 
   void mark(const Rect& rect, const Pose& pose) {
-    cells(rect, pose, [&](int x, int y) {
-      if (x >= 0 && y >= 0 && x < r_.width && y < r_.height) r_.ink[index(x, y)] = 1;
-    });
+    cells(
+        rect, pose,
+        [&](int x, int y) {
+          if (x >= 0 && y >= 0 && x < r_.width && y < r_.height) r_.ink[index(x, y)] = 1;
+        },
+        true);
   }
 
   /// A segment as a thin rectangle (paper mm), `half` mm either side.
@@ -266,13 +284,16 @@ struct Pending {
   std::optional<Radial> radial;
 };
 
+/// Most label positions tried along one line (along()).
+constexpr int kMaxAlongPositions = 2000;
+
 /// Candidates along a line from `from` to `to` (paper mm; the label's text runs along it), on
 /// either side, centred at distances from `from` sorted by closeness to `preferred` (0..1).
 void along(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& to,
            double preferred, double line_half_width, double min_t = 0) {
   const Vec2 d = to - from;
   const double len = d.norm();
-  if (!(len > 0)) return;
+  if (!(len > 0 && std::isfinite(len))) return;
   const Vec2 u = d / len;
   const double rot = readable(u);
   const Vec2 up = rotate(Vec2(0, 1), rot);
@@ -284,8 +305,16 @@ void along(std::vector<Candidate>& out, const Block& b, const Vec2& from, const 
   const double cx = 0.5 * (b.bounds.x0 + b.bounds.x1);
   const double lo = std::max(min_t, 0.5 * w + 0.5), hi = len - 0.5 * w - 0.5;
   if (hi < lo) return;
+  // A position every 1 mm; a line longer than kMaxAlongPositions mm (more than any page: the A0
+  // diagonal is 1456 mm) gets that many, spread evenly over it. A dimension of 1e12 mm on paper
+  // ran for ever (fuzzing: fuzz/regressions/render/dimension-timeout).
   std::vector<double> ts;
-  for (double t = lo; t <= hi + 1e-9; t += 1.0) ts.push_back(t);
+  if (hi - lo <= kMaxAlongPositions) {
+    for (double t = lo; t <= hi + 1e-9; t += 1.0) ts.push_back(t);
+  } else {
+    for (int i = 0; i <= kMaxAlongPositions; ++i)
+      ts.push_back(lo + (hi - lo) * i / kMaxAlongPositions);
+  }
   const double t0 = std::clamp(preferred * len, lo, hi);
   std::stable_sort(ts.begin(), ts.end(),
                    [&](double x, double y) { return std::abs(x - t0) < std::abs(y - t0); });

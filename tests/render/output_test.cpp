@@ -389,6 +389,29 @@ TEST_CASE("render.output.text_mapped_past_the_number_range_is_not_drawn") {
   }
 }
 
+TEST_CASE("render.output.dimensions_far_longer_or_farther_than_the_page_are_laid_out") {
+  // Fuzzing (fuzz/regressions/render/dimension-timeout): the label placer tried a position every
+  // millimetre of a dimension line (1e12 mm: for ever) and walked the cells of labels 1e143 mm
+  // off the page (int overflow). Now at most 2000 positions per line, and far labels are not
+  // walked; a hatch whose extent is near 1e300 mm is drawn with a counted loop.
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  Scene scene;
+  Layer& paper = scene.layer("paper", Space::paper);
+  paper.add(Dimension{{10, 100}, {10 + 1e12, 100}, "long", 5}, "radii_dimensions");
+  paper.add(Dimension{{1e143, 0}, {1e143 + 50, 0}, "far", 5}, "radii_dimensions");
+  paper.add(Dimension{{20, 50}, {120, 50}, "100", 5}, "radii_dimensions");
+  Hatch far;
+  far.rings = {{{1e300, 1e300}, {1e300, 1e300}, {1e300, 1e300}}};
+  far.spacing_mm = 1;
+  paper.add(far, "curve");
+  for (Format f : {Format::pdf, Format::svg, Format::png, Format::dxf}) {
+    INFO(static_cast<int>(f));
+    std::string bytes;
+    CHECK_NOTHROW(bytes = render_to_memory(scene, default_style(), page, Placement{}, f, {}));
+    CHECK(bytes.size() > 100);
+  }
+}
+
 TEST_CASE("render.output.runaway_arcs_and_hatches_are_refused_before_drawing") {
   // Fuzzing: an arc spanning 1e300 rad kept Cairo flattening it
   // (fuzz/regressions/render/arc-timeout had that and a far radius, render/far_arc.hpp); a

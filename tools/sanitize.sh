@@ -3,7 +3,7 @@
 # (-fsanitize=address,undefined -fno-sanitize-recover=all: the first report fails the test) in
 # build-sanitize/ and runs tests there (leak detection on).
 #   usage: sh tools/sanitize.sh [all|ci|CTEST_REGEX]
-#     all (default)  the whole suite (builds everything)
+#     all (default)  the whole suite but install.* (builds everything)
 #     ci             the CI subset, what .ci/run adds after the README's test command: the engine,
 #                    the readers and writers, and the bad-input table — ctest -R '^(geom|io|bad)\.'
 #                    (builds offtrack, test_geom and test_io only)
@@ -42,10 +42,12 @@ times >"$dir/times1"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 status=0
+# Not install.*: it links a consumer project, built without the sanitizer runtime, against the
+# installed (sanitized) libraries; it checks packaging, which the ordinary build tests.
 if [ -n "$regex" ]; then
-  ctest --test-dir "$dir" -j2 --output-on-failure -R "$regex" || status=$?
+  ctest --test-dir "$dir" -j2 --output-on-failure -R "$regex" -E '^install\.' || status=$?
 else
-  ctest --test-dir "$dir" -j2 --output-on-failure || status=$?
+  ctest --test-dir "$dir" -j2 --output-on-failure -E '^install\.' || status=$?
 fi
 t2=$(date +%s)
 times >"$dir/times2"

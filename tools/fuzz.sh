@@ -63,9 +63,10 @@ for t in $targets; do
   "$dir/fuzz/$t" -max_total_time="$share" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
     -artifact_prefix="$crashers/" -print_final_stats=1 "$corpus" >"$dir/$t.log" 2>&1 ||
     { failed="$failed $t"; result=FAILED; tail -40 "$dir/$t.log"; }
-  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/$t.log")
-  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$dir/$t.log")
-  rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$dir/$t.log")
+  # The last report (a crash while reading the corpus can print the stats more than once).
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/$t.log" | tail -n 1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$dir/$t.log" | tail -n 1)
+  rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$dir/$t.log" | tail -n 1)
   printf '%-14s %8s %12s %10s %8s %s\n' "$t" "$share" "${execs:-?}" "${rate:-?}" "${rss:-?}" \
     "$result" >>"$summary"
 done

@@ -318,6 +318,29 @@ void beyond(std::vector<Candidate>& out, const Block& b, const Vec2& from, const
     }
 }
 
+/// Candidates beyond the end `tip` of a line coming from `from` with a horizontal landing, as CAD
+/// draws a leader: an extension of `gap` mm along the line, then a shelf under the horizontal
+/// text, to the side the line points to. For a long label that does not fit along its leader.
+void landing(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& tip,
+             double line_half_width, double max_mm = 30) {
+  const Vec2 d = tip - from;
+  const double len = d.norm();
+  if (!(len > 0)) return;
+  const Vec2 u = d / len;
+  const double side = u.x() >= 0 ? 1.0 : -1.0;
+  const double w = b.bounds.x1 - b.bounds.x0;
+  const double clear = kLabelClearanceMm + line_half_width + 0.1;
+  for (double gap = 2.0; gap <= max_mm; gap += 1.0) {
+    const Vec2 elbow = tip + gap * u;
+    const Vec2 shelf_end = elbow + Vec2(side * (w + 1.0), 0);
+    // Text above the shelf, starting 0.5 mm from the elbow.
+    const double x = side > 0 ? elbow.x() + 0.5 - b.bounds.x0 : elbow.x() - 0.5 - b.bounds.x1;
+    Candidate c{Pose{Vec2(x, elbow.y() + clear - b.bounds.y0), 0.0}, {}, true};
+    c.leaders.push_back({tip, elbow, shelf_end});
+    out.push_back(std::move(c));
+  }
+}
+
 /// Candidates around a point `target` for an unrotated block: its preferred pose first, then the
 /// compass positions at growing distances (with a leader beyond the first ring).
 void around(std::vector<Candidate>& out, const Block& b, const Pose& preferred,
@@ -431,7 +454,11 @@ class Builder {
       fill(arrowhead(a, u, arrow));
       fill(arrowhead(b, -u, arrow));
     }
-    label_along(d.label, a, b, 0.5);
+    if (d.movable) {
+      label_along(d.label, a, b, 0.5);
+    } else {
+      label_fixed(d.label, a, b);
+    }
   }
 
   void operator()(const RadialDimension& d) {
@@ -459,15 +486,17 @@ class Builder {
       angles.push_back(d.angle - k * step);
     }
     const double half = 0.5 * s_->line_width_mm;
-    for (int pass = 0; pass < 2; ++pass)
+    for (int pass = 0; pass < 3; ++pass)
       for (double ang : angles) {
         const Vec2 tip = c + r * geom::unit(ang);
         const std::size_t first = p.candidates.size();
         if (pass == 0) {
           const Vec2 end = tip - (arrow + 0.5) * geom::unit(ang);
           if (r > arrow + 0.5) along(p.candidates, b, c, end, 2.0 / 3.0, half, 0.25 * r);
-        } else {
+        } else if (pass == 1) {
           beyond(p.candidates, b, c, tip, half);
+        } else {
+          landing(p.candidates, b, c, tip, half);
         }
         for (std::size_t i = first; i < p.candidates.size(); ++i) p.candidates[i].angle = ang;
       }
@@ -513,6 +542,26 @@ class Builder {
     return out_.layers.size() - 1;
   }
 
+  /// A dimension label centred on from -> to and above it as the text reads: where its builder
+  /// put it.
+  void label_fixed(const std::string& text, const Vec2& from, const Vec2& to) {
+    const std::size_t labels = ensure(kLabelsLayer);
+    if (text.empty()) return;
+    const Block b = make_block(text, HAlign::left, VAlign::baseline, s_->font_size_pt, s_->font);
+    if (b.empty()) return;
+    Pending p{b, item_->role, labels, ensure(kDimensionsLayer), {}, std::nullopt};
+    const Vec2 d = to - from;
+    if (!(d.norm() > 0)) return;
+    const double rot = readable(d);
+    const Vec2 up = rotate(Vec2(0, 1), rot);
+    const double clear = kLabelClearanceMm + 0.5 * s_->line_width_mm + 0.1;
+    const double cx = 0.5 * (b.bounds.x0 + b.bounds.x1);
+    const Vec2 mid = 0.5 * (from + to);
+    p.candidates.push_back(
+        {Pose{mid + (clear - b.bounds.y0) * up - rotate(Vec2(cx, 0), rot), rot}, {}, false});
+    pending_.push_back(std::move(p));
+  }
+
   /// A dimension label along from -> to, movable along the line and beyond `to`.
   void label_along(const std::string& text, const Vec2& from, const Vec2& to, double preferred,
                    double end_clear = 0.5, bool radial = false) {
@@ -554,6 +603,9 @@ class Builder {
 
     Grid placed = protect;  // ink of the labels placed so far (dilated), for leaders' lines
     placed.clear();
+    Grid outside = placed;  // beyond the drawable area: no leader reaches the frame or margins
+    outside.block_outside(page_.drawable());
+    outside.dilate(kLabelClearanceMm);
     for (const Pending& p : pending_) {
       const auto radial_crosses = [&](const Candidate& c) {
         if (!p.radial) return false;
@@ -568,12 +620,17 @@ class Builder {
         if (radial_crosses(c)) n += 100000;
         return n;
       };
+      // A leader may cross some line work (it is a line itself), but never a label placed before
+      // or the edge of the drawing area.
       const auto leader_cost = [&](const Candidate& c) {
         int n = 0;
         for (const auto& pl : c.leaders)
           for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
             const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], 0.1);
             n += blocked.covered(r, pose);
+            const auto [wide, wide_pose] = Grid::segment(pl[i], pl[i + 1], kLabelGapMm);
+            if (placed.covered(wide, wide_pose) > 0 || outside.covered(wide, wide_pose) > 0)
+              return 100000;
           }
         return n;
       };
@@ -597,7 +654,8 @@ class Builder {
         const Candidate* best = nullptr;
         int best_halo_cost = 0, best_cost = 0;
         for (const Candidate& c : p.candidates) {
-          const int k = cost(c);
+          // A leader into a label or out of the drawing area only as a last resort.
+          const int k = cost(c) + (leader_cost(c) >= 100000 ? 100000 : 0);
           if (!best || k < best_cost) best = &c, best_cost = k;
           if (best_halo && k >= best_halo_cost) continue;
           if (protect.covered(p.block.bounds, c.pose) == 0 &&

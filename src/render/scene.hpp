@@ -89,11 +89,15 @@ struct Text {
 /// it, turned so it never reads upside down. `offset_mm` (paper mm) moves the dimension line
 /// sideways, positive to the left of a -> b, with extension lines back to the points. The label
 /// is placed by the layout stage's placer (on either side of the line, clear of other ink) and
-/// drawn on the layer `labels`.
+/// drawn on the layer `labels`. With `movable` false the label stays where its builder laid the
+/// dimension out: centred on the line and above it as the text reads, even when it is longer
+/// than the line (a chain of dimensions staggered in rows, as the vehicle
+/// sketch draws them, keeps its rows).
 struct Dimension {
   Vec2 a, b;
   std::string label;
   double offset_mm = 0;
+  bool movable = true;
 };
 
 /// A radius: a leader from `centre` to the point at `radius` in direction `angle` (radians CCW from

@@ -8,6 +8,8 @@
 // the counter's final value at the end.
 #include "render/dxf_backend.hpp"
 
+#include "render/far_arc.hpp"
+
 #include <dxflib/dl_dxf.h>
 #include <dxflib/dl_writer_ascii.h>
 #include <fmt/format.h>
@@ -284,8 +286,11 @@ std::vector<Segment> hatch_segments(const std::vector<Ring>& rings, FillRule rul
     int winding;
   };
   std::vector<Crossing> xs;
-  for (double k = k0; k <= k1; ++k) {
-    const double t = k * spacing;
+  // Counted, not `++k` on a double: from 2^53 on that would not advance (rings at 1e300 mm).
+  if (!(k1 >= k0)) return out;  // no line crosses (or rings at infinity)
+  const auto lines = static_cast<long long>(k1 - k0);
+  for (long long line = 0; line <= lines; ++line) {
+    const double t = (k0 + static_cast<double>(line)) * spacing;
     xs.clear();
     for (const Ring& r : rings) {
       if (r.size() < 2) continue;
@@ -315,9 +320,7 @@ std::vector<Segment> hatch_segments(const std::vector<Ring>& rings, FillRule rul
 /// A circle as a polygon whose chords stray at most `tol` from it (same units as `r`).
 Ring circle_ring(const Vec2& c, double r, double r_mm) {
   const double tol = 0.01;  // mm on paper, as the Cairo backend
-  const int n =
-      r_mm > tol ? std::max(16, static_cast<int>(std::ceil(geom::pi / std::acos(1 - tol / r_mm))))
-                 : 16;
+  const int n = circle_polygon_sides(r_mm, tol);
   Ring ring;
   for (int i = 0; i < n; ++i) ring.push_back(c + r * geom::unit(2 * geom::pi * i / n));
   return ring;

@@ -42,9 +42,6 @@ void validate_dpi(double dpi, const PageSetup& page, const std::string& key) {
                          "lower the DPI or use PDF/SVG");
 }
 
-namespace {
-
-/// True when `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, <= U+10FFFF).
 bool well_formed_utf8(const std::string& s) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
   const std::size_t n = s.size();
@@ -75,6 +72,8 @@ bool well_formed_utf8(const std::string& s) {
   }
   return true;
 }
+
+namespace {
 
 struct Checker {
   const std::string& where;
@@ -110,7 +109,8 @@ struct Checker {
     finite(s.start, "start angle");
     finite(s.end, "end angle");
     // Cairo flattens an arc into segments in proportion to its span: a span of 1e300 rad never
-    // ended (fuzzing, fuzz/open/render/arc-timeout). More than one turn draws nothing new.
+    // ended. More than one turn draws nothing new. (A radius huge on paper is the backends' part:
+    // render/far_arc.hpp, fuzz/regressions/render/arc-timeout.)
     if (!(std::abs(s.end - s.start) <= 2 * std::numbers::pi * (1 + 1e-12)))
       fail(fmt::format("arc spans more than one turn ({} to {} rad)", s.start, s.end));
   }

@@ -8,7 +8,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(offtrack_test_common INTERFACE)
 target_link_libraries(offtrack_test_common INTERFACE Catch2::Catch2 Eigen3::Eigen
-                                                     nlohmann_json::nlohmann_json offtrack_warnings)
+                                                     nlohmann_json::nlohmann_json offtrack_compile_options)
 target_include_directories(offtrack_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
                                                           ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(offtrack_test_common INTERFACE
@@ -36,7 +36,7 @@ function(offtrack_add_test_suite area)
   add_executable(test_${area} ${suite_SOURCES} $<TARGET_OBJECTS:offtrack_catch_main>)
   target_link_libraries(test_${area} PRIVATE offtrack_test_common ${suite_LIBS})
   target_precompile_headers(test_${area} REUSE_FROM offtrack_test_pch)
-  offtrack_unity_build(test_${area} 8)
+  offtrack_unity_build(test_${area} 12)
   if(TARGET offtrack)
     add_dependencies(test_${area} offtrack)
   endif()
@@ -123,7 +123,7 @@ add_test(NAME repo.names.test_cases
 # ink within 0.25 mm of other dark ink is at most 1 % (tests/collision/check.sh).
 if(TARGET offtrack)
   add_executable(collision_measure ${CMAKE_CURRENT_SOURCE_DIR}/collision/collision_measure.cpp)
-  target_link_libraries(collision_measure PRIVATE PkgConfig::CAIRO offtrack_warnings)
+  target_link_libraries(collision_measure PRIVATE PkgConfig::CAIRO offtrack_compile_options)
   file(GLOB OFFTRACK_COLLISION_TEMPLATES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml
        ${PROJECT_SOURCE_DIR}/templates/plan/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/templates/*.toml)

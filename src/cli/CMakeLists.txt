@@ -25,12 +25,18 @@ set(OFFTRACK_CLI_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_CLI_SOURCES})
 add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
 # The command sits at the top of the build tree: build/offtrack. Its files are compiled together
-# in batches of 10 (a unity build), so CLI11 — most of their compile time — is parsed twice
+# in batches of 11 (a unity build), so CLI11 — most of their compile time — is parsed twice
 # instead of once per subcommand.
 set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-offtrack_unity_build(offtrack 10)
+offtrack_unity_build(offtrack 11)
 target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io offtrack::render offtrack::compose
-                                       CLI11::CLI11 fmt::fmt offtrack_warnings)
+                                       CLI11::CLI11 fmt::fmt offtrack_compile_options)
+# CLI11 (about 3.5 CPU-s to parse) joins the shared precompiled header for the command's files.
+if(OFFTRACK_PRECOMPILED_HEADERS)
+  offtrack_add_pch(offtrack_cli_pch HEADERS ${OFFTRACK_PCH_HEADERS} <CLI/CLI.hpp>
+                   LIBS Eigen3::Eigen fmt::fmt CLI11::CLI11)
+endif()
+offtrack_precompiled_headers(offtrack FROM offtrack_cli_pch)
 target_compile_definitions(offtrack PRIVATE OFFTRACK_VERSION="${PROJECT_VERSION}")
 # The build-tree binary finds the data in the source tree through this file (cli/data_dir.hpp);
 # it is not installed, so the installed binary uses its own prefix.

@@ -13,8 +13,9 @@
 #include "geom/jet.hpp"
 #include "geom/vec.hpp"
 
-using namespace offtrack::geom;
-using namespace offtrack::geom::bicycle;
+// The cases live in the namespace under test (no file-scope using-directive: in a unity build it
+// would reach the next file).
+namespace offtrack::geom::bicycle {
 
 namespace {
 
@@ -158,3 +159,5 @@ TEST_CASE("geom.bicycle_chain.upright_geometry_wheel_centres_offset_d_and_the_st
   const double axis_x = (front_ground - 0) / az * ax;   // axis point at that level
   CHECK(axis_x - fc[0] == Approx(p.c).margin(1e-15));
 }
+
+}  // namespace offtrack::geom::bicycle

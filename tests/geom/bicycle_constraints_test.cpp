@@ -12,8 +12,9 @@
 #include "geom/jet.hpp"
 #include "geom/vec.hpp"
 
-using namespace offtrack::geom;
-using namespace offtrack::geom::bicycle;
+// The cases live in the namespace under test (no file-scope using-directive: in a unity build it
+// would reach the next file).
+namespace offtrack::geom::bicycle {
 
 namespace {
 
@@ -130,3 +131,5 @@ TEST_CASE("geom.bicycle_constraints.straight_upright_rolling_in_closed_form") {
     CHECK(xd(ix::ob_z) == Approx(0).margin(1e-15));
   }
 }
+
+}  // namespace offtrack::geom::bicycle

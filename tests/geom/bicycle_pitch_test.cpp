@@ -12,8 +12,9 @@
 #include "geom/bicycle_pitch.hpp"
 #include "geom/vec.hpp"
 
-using namespace offtrack::geom;
-using namespace offtrack::geom::bicycle;
+// The cases live in the namespace under test (no file-scope using-directive: in a unity build it
+// would reach the next file).
+namespace offtrack::geom::bicycle {
 
 namespace {
 
@@ -131,3 +132,5 @@ TEST_CASE("geom.bicycle_pitch.bad_parameters_are_rejected_by_name") {
   p.r_r = -0.01;
   CHECK_THROWS_WITH(solve_pitch(p, 0, 0), Catch::Contains("r_r"));
 }
+
+}  // namespace offtrack::geom::bicycle

@@ -7,8 +7,9 @@
 #include "geom/bicycle_quartic.hpp"
 #include "geom/vec.hpp"
 
-using namespace offtrack::geom;
-using namespace offtrack::geom::bicycle;
+// The cases live in the namespace under test (no file-scope using-directive: in a unity build it
+// would reach the next file).
+namespace offtrack::geom::bicycle {
 
 namespace {
 
@@ -75,3 +76,5 @@ TEST_CASE("geom.bicycle_quartic.equal_crowns_pitch_like_knife_edges_with_the_sam
 TEST_CASE("geom.bicycle_quartic.unequal_crowns_are_refused") {
   CHECK_THROWS_AS(knife_edge_pitch(BicycleParams{}, 0.1, 0.2), std::invalid_argument);
 }
+
+}  // namespace offtrack::geom::bicycle

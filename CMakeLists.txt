@@ -8,8 +8,6 @@ option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
 option(OFFTRACK_BUILD_BENCH "Build the benchmarks" ${OFFTRACK_IS_TOP_LEVEL})
 option(OFFTRACK_UNITY_BUILD "Compile each library's, the command's and each test suite's files together
        in batches (a unity build: cmake/OfftrackSources.cmake)" ON)
-option(OFFTRACK_PRECOMPILED_HEADERS "Compile the headers every file uses (Eigen/Core, fmt, the
-       standard library; CLI11 for the command) once, in a precompiled header" ON)
 option(OFFTRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -36,18 +34,20 @@ find_package(nlohmann_json 3.10 REQUIRED)  # GeoJSON plans (io)
 include(GNUInstallDirs)
 include(cmake/OfftrackSources.cmake)
 
-# Our own targets' compile options, applied privately (libraries link it as
-# $<BUILD_INTERFACE:offtrack_compile_options>, so it never reaches the exported targets): the
-# warnings, and -O2 where CMake's Release default is -O3. -O3 costs about 10 % more compile time
-# and buys no speed here (bench/: the same figures to within noise); the results are the same to
-# the bit either way (no -ffast-math, and ISO C++ mode allows no FP contraction), which the
-# gallery tests check byte for byte. A Release flag set by the user is left alone.
-add_library(offtrack_compile_options INTERFACE)
-target_compile_options(offtrack_compile_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                                                   $<$<BOOL:${OFFTRACK_WERROR}>:-Werror>)
+# Release is -O2 here, where CMake's default is -O3: -O3 costs about 18 % more compile time in
+# the engine and buys no speed (bench/: the same figures to within noise), and the results are
+# the same to the bit either way (no -ffast-math, and ISO C++ mode allows no FP contraction),
+# which the gallery tests check byte for byte. Release flags the user set are left alone, and the
+# cache is not touched (this sets the variable for this project's directories only).
 if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")
-  target_compile_options(offtrack_compile_options INTERFACE $<$<CONFIG:Release>:-O2>)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 endif()
+
+# Warnings are applied privately to our own targets only (libraries link it as
+# $<BUILD_INTERFACE:offtrack_warnings>, so it never reaches the exported targets).
+add_library(offtrack_warnings INTERFACE)
+target_compile_options(offtrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                   $<$<BOOL:${OFFTRACK_WERROR}>:-Werror>)
 
 # Where the data files live (used by the CLI for defaults and by tests).
 set(OFFTRACK_SOURCE_DIR ${PROJECT_SOURCE_DIR})
@@ -63,10 +63,6 @@ function(offtrack_install_headers area)
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/offtrack/${area} COMPONENT dev
           FILES_MATCHING PATTERN "*.hpp")
 endfunction()
-
-if(OFFTRACK_PRECOMPILED_HEADERS)
-  offtrack_add_pch(offtrack_pch HEADERS ${OFFTRACK_PCH_HEADERS} LIBS Eigen3::Eigen fmt::fmt)
-endif()
 
 add_subdirectory(src/geom)
 add_subdirectory(src/io)

@@ -24,31 +24,14 @@ function(offtrack_unity_build target batch)
                                              UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE ${batch})
 endfunction()
 
-# Precompiled headers: the headers nearly every file of the libraries, the command and the
-# benchmarks includes — Eigen/Core (through geom/vec.hpp), fmt and the standard library, about
-# 3 CPU-s of parsing per translation unit — are compiled once, in the target offtrack_pch, and
-# every other target reuses that header (it never changes what a file means: each file still
-# includes what it uses). The command adds CLI11 in a header of its own (offtrack_cli_pch).
-# OFFTRACK_PRECOMPILED_HEADERS=OFF parses them in every file.
+
+# Code off the hot path — the readers, the composition of scenes and the command, which parse
+# small files and options and arrange a few thousand drawing items — is compiled at -O1 in
+# Release: about a third less compile time than -O2, and no measurable difference in run time
+# (the engine, geom, and the renderer keep -O2). The results are the same to the bit at any -O
+# (no -ffast-math, and ISO C++ mode allows no FP contraction): the gallery tests compare bytes.
 #
-#   offtrack_precompiled_headers(<target> [FROM <pch target>])
-set(OFFTRACK_PCH_HEADERS
-    <Eigen/Core> <fmt/format.h> <algorithm> <array> <cmath> <cstddef> <functional> <limits> <map>
-    <memory> <optional> <stdexcept> <string> <string_view> <utility> <variant> <vector>)
-function(offtrack_add_pch name)
-  cmake_parse_arguments(PARSE_ARGV 1 pch "" "" "HEADERS;LIBS")
-  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/${name}.cpp
-       CONTENT "// Empty: compiling it builds the precompiled header ${name} (cmake/OfftrackSources.cmake).\n")
-  add_library(${name} OBJECT ${CMAKE_BINARY_DIR}/${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${pch_LIBS} offtrack_compile_options)
-  target_precompile_headers(${name} PRIVATE ${pch_HEADERS})
-endfunction()
-function(offtrack_precompiled_headers target)
-  cmake_parse_arguments(PARSE_ARGV 1 use "" "FROM" "")
-  if(NOT use_FROM)
-    set(use_FROM offtrack_pch)
-  endif()
-  if(OFFTRACK_PRECOMPILED_HEADERS)
-    target_precompile_headers(${target} REUSE_FROM ${use_FROM})
-  endif()
+#   offtrack_off_hot_path(<target>)
+function(offtrack_off_hot_path target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()

@@ -8,18 +8,19 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(offtrack_test_common INTERFACE)
 target_link_libraries(offtrack_test_common INTERFACE Catch2::Catch2 Eigen3::Eigen
-                                                     nlohmann_json::nlohmann_json offtrack_compile_options)
+                                                     nlohmann_json::nlohmann_json offtrack_warnings)
 target_include_directories(offtrack_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
                                                           ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(offtrack_test_common INTERFACE
   OFFTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   $<$<TARGET_EXISTS:offtrack>:OFFTRACK_BINARY="$<TARGET_FILE:offtrack>">)
 
+# The suites' own code (the cases, their oracles and Catch2's runner) is compiled without
+# optimisation in every build type: it is mostly Catch2's assertion templates, -O0 takes about
+# 30 % off its compile time, and the code under test keeps the build type's flags.
+target_compile_options(offtrack_test_common INTERFACE -O0)
 add_library(offtrack_catch_main OBJECT catch_main.cpp)
 target_link_libraries(offtrack_catch_main PUBLIC offtrack_test_common)
-# Catch2's runner (the whole framework implementation, ~30 CPU-s at -O3) is not what the tests
-# measure: -O1 takes a third off its compile time; the code under test keeps the build type's flags.
-target_compile_options(offtrack_catch_main PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 # The precompiled header has a target of its own (catch_main.cpp defines CATCH_CONFIG_MAIN before
 # including Catch2, so it cannot use it); pch.cpp is empty.
 add_library(offtrack_test_pch OBJECT pch.cpp)
@@ -123,7 +124,7 @@ add_test(NAME repo.names.test_cases
 # ink within 0.25 mm of other dark ink is at most 1 % (tests/collision/check.sh).
 if(TARGET offtrack)
   add_executable(collision_measure ${CMAKE_CURRENT_SOURCE_DIR}/collision/collision_measure.cpp)
-  target_link_libraries(collision_measure PRIVATE PkgConfig::CAIRO offtrack_compile_options)
+  target_link_libraries(collision_measure PRIVATE PkgConfig::CAIRO offtrack_warnings)
   file(GLOB OFFTRACK_COLLISION_TEMPLATES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml
        ${PROJECT_SOURCE_DIR}/templates/plan/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/templates/*.toml)

@@ -30,13 +30,8 @@ add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
 set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 offtrack_unity_build(offtrack 11)
 target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io offtrack::render offtrack::compose
-                                       CLI11::CLI11 fmt::fmt offtrack_compile_options)
-# CLI11 (about 3.5 CPU-s to parse) joins the shared precompiled header for the command's files.
-if(OFFTRACK_PRECOMPILED_HEADERS)
-  offtrack_add_pch(offtrack_cli_pch HEADERS ${OFFTRACK_PCH_HEADERS} <CLI/CLI.hpp>
-                   LIBS Eigen3::Eigen fmt::fmt CLI11::CLI11)
-endif()
-offtrack_precompiled_headers(offtrack FROM offtrack_cli_pch)
+                                       CLI11::CLI11 fmt::fmt offtrack_warnings)
+offtrack_off_hot_path(offtrack)
 target_compile_definitions(offtrack PRIVATE OFFTRACK_VERSION="${PROJECT_VERSION}")
 # The build-tree binary finds the data in the source tree through this file (cli/data_dir.hpp);
 # it is not installed, so the installed binary uses its own prefix.

@@ -21,12 +21,12 @@ set(OFFTRACK_COMPOSE_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_COMPOSE_SOURCES})
 add_library(offtrack_compose STATIC ${OFFTRACK_COMPOSE_SOURCES})
 offtrack_unity_build(offtrack_compose 8)
-offtrack_precompiled_headers(offtrack_compose)
+offtrack_off_hot_path(offtrack_compose)
 add_library(offtrack::compose ALIAS offtrack_compose)
 set_target_properties(offtrack_compose PROPERTIES EXPORT_NAME compose)
 target_include_directories(offtrack_compose
                            PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/offtrack>)
 target_link_libraries(offtrack_compose PUBLIC offtrack::render offtrack::io offtrack::geom
-                                       PRIVATE fmt::fmt $<BUILD_INTERFACE:offtrack_compile_options>)
+                                       PRIVATE fmt::fmt $<BUILD_INTERFACE:offtrack_warnings>)
 offtrack_install_headers(compose)

@@ -40,7 +40,6 @@ set(OFFTRACK_GEOM_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_GEOM_SOURCES})
 add_library(offtrack_geom STATIC ${OFFTRACK_GEOM_SOURCES})
 offtrack_unity_build(offtrack_geom 19)
-offtrack_precompiled_headers(offtrack_geom)
 add_library(offtrack::geom ALIAS offtrack_geom)
 set_target_properties(offtrack_geom PROPERTIES EXPORT_NAME geom OUTPUT_NAME offtrack_geom)
 target_include_directories(offtrack_geom PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
@@ -48,5 +47,5 @@ target_include_directories(offtrack_geom PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
 # Eigen appears in the public headers (Vec2); Boost (odeint, math) and Clipper only in .cpp files.
 target_link_libraries(offtrack_geom PUBLIC Eigen3::Eigen
                                     PRIVATE Boost::headers PkgConfig::POLYCLIPPING fmt::fmt
-                                            $<BUILD_INTERFACE:offtrack_compile_options>)
+                                            $<BUILD_INTERFACE:offtrack_warnings>)
 offtrack_install_headers(geom)

@@ -22,7 +22,7 @@ set(OFFTRACK_IO_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_IO_SOURCES})
 add_library(offtrack_io STATIC ${OFFTRACK_IO_SOURCES})
 offtrack_unity_build(offtrack_io 10)
-offtrack_precompiled_headers(offtrack_io)
+offtrack_off_hot_path(offtrack_io)
 add_library(offtrack::io ALIAS offtrack_io)
 set_target_properties(offtrack_io PROPERTIES EXPORT_NAME io)
 target_include_directories(offtrack_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
@@ -31,5 +31,5 @@ target_include_directories(offtrack_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 target_link_libraries(offtrack_io PUBLIC offtrack::geom
                                   PRIVATE fmt::fmt PkgConfig::TOMLPP PkgConfig::DXFLIB
                                           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-                                          $<BUILD_INTERFACE:offtrack_compile_options>)
+                                          $<BUILD_INTERFACE:offtrack_warnings>)
 offtrack_install_headers(io)

@@ -21,13 +21,12 @@ set(OFFTRACK_RENDER_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_RENDER_SOURCES})
 add_library(offtrack_render STATIC ${OFFTRACK_RENDER_SOURCES})
 offtrack_unity_build(offtrack_render 8)
-offtrack_precompiled_headers(offtrack_render)
 add_library(offtrack::render ALIAS offtrack_render)
 set_target_properties(offtrack_render PROPERTIES EXPORT_NAME render)
 target_include_directories(offtrack_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/offtrack>)
 target_link_libraries(offtrack_render PUBLIC offtrack::geom offtrack::io
                                       PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::FREETYPE
-                                              PkgConfig::DXFLIB $<BUILD_INTERFACE:offtrack_compile_options>)
+                                              PkgConfig::DXFLIB $<BUILD_INTERFACE:offtrack_warnings>)
 target_compile_definitions(offtrack_render PRIVATE OFFTRACK_FONT_DIR="${OFFTRACK_FONT_DIR}")
 offtrack_install_headers(render)

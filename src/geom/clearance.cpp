@@ -146,9 +146,9 @@ double segment_segment(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& 
 }
 
 /// A uniform grid over the region's boundary edges.
-class EdgeGrid {
+class RegionBoundaryGrid {
  public:
-  explicit EdgeGrid(const std::vector<PolygonWithHoles>& region) {
+  explicit RegionBoundaryGrid(const std::vector<PolygonWithHoles>& region) {
     auto add_ring = [&](const Ring& r) {
       for (std::size_t i = 0; i < r.size(); ++i) edges_.push_back({r[i], r[(i + 1) % r.size()]});
     };
@@ -265,7 +265,7 @@ class EdgeGrid {
 /// Greatest boundary distance along a run. The distance is 1-Lipschitz along the run, so on an
 /// interval of length l with end values d_a, d_b it is at most (d_a + d_b + l) / 2: branch and
 /// bound on that bound until it is within step / 2 of the best value found (Piyavskii's rule).
-void intrusion(const EdgeGrid& g, Conflict& c, double step) {
+void intrusion(const RegionBoundaryGrid& g, Conflict& c, double step) {
   struct Interval {
     Vec2 a, b;
     double da, db, bound;
@@ -311,7 +311,7 @@ std::vector<Conflict> find_conflicts(const std::vector<PolygonWithHoles>& region
                                      const std::vector<Obstacle>& obstacles,
                                      const ConflictOptions& options) {
   std::vector<Conflict> out;
-  EdgeGrid grid(region);
+  RegionBoundaryGrid grid(region);
   if (grid.empty()) return out;
   std::vector<double> ts;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {

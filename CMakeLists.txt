@@ -5,7 +5,9 @@ project(offtrack VERSION 0.1.0 DESCRIPTION "Vehicle offtracking and swept-path t
 set(OFFTRACK_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 option(OFFTRACK_WERROR "Treat warnings as errors" OFF)
 option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
-option(OFFTRACK_BUILD_BENCH "Build the benchmarks" ${OFFTRACK_IS_TOP_LEVEL})
+# The benchmarks (bench/) print tables for the issue notes; a user's build does not need them, and
+# CI builds them (.ci/run) so they keep compiling.
+option(OFFTRACK_BUILD_BENCH "Build the benchmarks" OFF)
 option(OFFTRACK_UNITY_BUILD "Compile each library's, the command's and each test suite's files together
        in batches (a unity build: cmake/OfftrackSources.cmake)" ON)
 option(OFFTRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)

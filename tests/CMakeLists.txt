@@ -15,10 +15,11 @@ target_compile_definitions(offtrack_test_common INTERFACE
   OFFTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   $<$<TARGET_EXISTS:offtrack>:OFFTRACK_BINARY="$<TARGET_FILE:offtrack>">)
 
-# The suites' own code (the cases, their oracles and Catch2's runner) is compiled without
-# optimisation in every build type: it is mostly Catch2's assertion templates, -O0 takes about
-# 30 % off its compile time, and the code under test keeps the build type's flags.
-target_compile_options(offtrack_test_common INTERFACE -O0)
+# The suites' own code (the cases, their oracles and Catch2's runner) is compiled at -O1 in
+# Release: it is mostly Catch2's assertion templates, -O1 takes about a fifth off its compile time,
+# and the code under test keeps the build type's flags. Not -O0: the oracles use Eigen, which
+# runs up to 50 times slower unoptimised (measured: the raster-oracle cases took minutes).
+target_compile_options(offtrack_test_common INTERFACE $<$<CONFIG:Release>:-O1>)
 add_library(offtrack_catch_main OBJECT catch_main.cpp)
 target_link_libraries(offtrack_catch_main PUBLIC offtrack_test_common)
 # The precompiled header has a target of its own (catch_main.cpp defines CATCH_CONFIG_MAIN before

@@ -5,7 +5,9 @@ project(offtrack VERSION 0.1.0 DESCRIPTION "Vehicle offtracking and swept-path t
 set(OFFTRACK_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 option(OFFTRACK_WERROR "Treat warnings as errors" OFF)
 option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
-option(OFFTRACK_BUILD_BENCH "Build the benchmarks" ${OFFTRACK_IS_TOP_LEVEL})
+# The benchmarks (bench/) print tables for the issue notes; a user's build does not need them, and
+# CI builds them (.ci/run) so they keep compiling.
+option(OFFTRACK_BUILD_BENCH "Build the benchmarks" OFF)
 option(OFFTRACK_UNITY_BUILD "Compile each library's, the command's and each test suite's files together
        in batches (a unity build: cmake/OfftrackSources.cmake)" ON)
 option(OFFTRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)
@@ -33,6 +35,15 @@ find_package(nlohmann_json 3.10 REQUIRED)  # GeoJSON plans (io)
 
 include(GNUInstallDirs)
 include(cmake/OfftrackSources.cmake)
+
+# Release is -O2 here, where CMake's default is -O3: -O3 costs about 18 % more compile time in
+# the engine and buys no speed (bench/: the same figures to within noise), and the results are
+# the same to the bit either way (no -ffast-math, and ISO C++ mode allows no FP contraction),
+# which the gallery tests check byte for byte. Release flags the user set are left alone, and the
+# cache is not touched (this sets the variable for this project's directories only).
+if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+endif()
 
 # Warnings are applied privately to our own targets only (libraries link it as
 # $<BUILD_INTERFACE:offtrack_warnings>, so it never reaches the exported targets).

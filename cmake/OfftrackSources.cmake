@@ -23,3 +23,15 @@ function(offtrack_unity_build target batch)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ${OFFTRACK_UNITY_BUILD}
                                              UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE ${batch})
 endfunction()
+
+
+# Code off the hot path — the readers, the composition of scenes and the command, which parse
+# small files and options and arrange a few thousand drawing items — is compiled at -O1 in
+# Release: about a third less compile time than -O2, and no measurable difference in run time
+# (the engine, geom, and the renderer keep -O2). The results are the same to the bit at any -O
+# (no -ffast-math, and ISO C++ mode allows no FP contraction): the gallery tests compare bytes.
+#
+#   offtrack_off_hot_path(<target>)
+function(offtrack_off_hot_path target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()

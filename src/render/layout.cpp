@@ -287,23 +287,44 @@ struct Pending {
 /// Most label positions tried along one line (along()).
 constexpr int kMaxAlongPositions = 2000;
 
+/// A label set along the line from -> to (paper mm): the line's length and unit direction, the
+/// text's reading rotation and its up, its width, and the frame-origin offsets that put its ink
+/// clear above (ink bottom at +clear) or below (ink top at -clear) a line of half width
+/// `line_half_width`; `cx` centres it. Empty for a degenerate or non-finite line.
+struct LineFrame {
+  double len = 0;
+  Vec2 u{0, 0}, up{0, 0};
+  double rot = 0, w = 0, clear = 0, above = 0, below = 0, cx = 0;
+  /// The pose whose text is centred on the point `centre` offset by `side` (above or below).
+  Pose pose(const Vec2& centre, double side) const {
+    return Pose{centre + side * up - rotate(Vec2(cx, 0), rot), rot};
+  }
+};
+
+std::optional<LineFrame> line_frame(const Block& b, const Vec2& from, const Vec2& to,
+                                    double line_half_width) {
+  const Vec2 d = to - from;
+  LineFrame f;
+  f.len = d.norm();
+  if (!(f.len > 0 && std::isfinite(f.len))) return std::nullopt;
+  f.u = d / f.len;
+  f.rot = readable(f.u);
+  f.up = rotate(Vec2(0, 1), f.rot);
+  f.w = b.bounds.x1 - b.bounds.x0;
+  f.clear = kLabelClearanceMm + line_half_width + 0.1;
+  f.above = f.clear - b.bounds.y0;
+  f.below = -f.clear - b.bounds.y1;
+  f.cx = 0.5 * (b.bounds.x0 + b.bounds.x1);
+  return f;
+}
+
 /// Candidates along a line from `from` to `to` (paper mm; the label's text runs along it), on
 /// either side, centred at distances from `from` sorted by closeness to `preferred` (0..1).
 void along(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& to,
            double preferred, double line_half_width, double min_t = 0) {
-  const Vec2 d = to - from;
-  const double len = d.norm();
-  if (!(len > 0 && std::isfinite(len))) return;
-  const Vec2 u = d / len;
-  const double rot = readable(u);
-  const Vec2 up = rotate(Vec2(0, 1), rot);
-  const double w = b.bounds.x1 - b.bounds.x0;
-  const double clear = kLabelClearanceMm + line_half_width + 0.1;
-  // Frame origin so the ink clears the line: above (ink bottom at +clear) or below (ink top at
-  // -clear), and centred on the point at t along the line.
-  const double above = clear - b.bounds.y0, below = -clear - b.bounds.y1;
-  const double cx = 0.5 * (b.bounds.x0 + b.bounds.x1);
-  const double lo = std::max(min_t, 0.5 * w + 0.5), hi = len - 0.5 * w - 0.5;
+  const auto f = line_frame(b, from, to, line_half_width);
+  if (!f) return;
+  const double lo = std::max(min_t, 0.5 * f->w + 0.5), hi = f->len - 0.5 * f->w - 0.5;
   if (hi < lo) return;
   // A position every 1 mm; a line longer than kMaxAlongPositions mm (more than any page: the A0
   // diagonal is 1456 mm) gets that many, spread evenly over it. A dimension of 1e12 mm on paper
@@ -315,34 +336,23 @@ void along(std::vector<Candidate>& out, const Block& b, const Vec2& from, const 
     for (int i = 0; i <= kMaxAlongPositions; ++i)
       ts.push_back(lo + (hi - lo) * i / kMaxAlongPositions);
   }
-  const double t0 = std::clamp(preferred * len, lo, hi);
+  const double t0 = std::clamp(preferred * f->len, lo, hi);
   std::stable_sort(ts.begin(), ts.end(),
                    [&](double x, double y) { return std::abs(x - t0) < std::abs(y - t0); });
   for (double t : ts)
-    for (double side : {above, below}) {
-      const Vec2 centre = from + t * u;
-      out.push_back({Pose{centre + side * up - rotate(Vec2(cx, 0), rot), rot}, {}, false});
-    }
+    for (double side : {f->above, f->below})
+      out.push_back({f->pose(from + t * f->u, side), {}, false});
 }
 
 /// Candidates beyond the end `tip` of a line coming from `from`: the text on an extension line.
 void beyond(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& tip,
             double line_half_width, double max_mm = 40) {
-  const Vec2 d = tip - from;
-  const double len = d.norm();
-  if (!(len > 0)) return;
-  const Vec2 u = d / len;
-  const double rot = readable(u);
-  const Vec2 up = rotate(Vec2(0, 1), rot);
-  const double w = b.bounds.x1 - b.bounds.x0;
-  const double clear = kLabelClearanceMm + line_half_width + 0.1;
-  const double above = clear - b.bounds.y0, below = -clear - b.bounds.y1;
-  const double cx = 0.5 * (b.bounds.x0 + b.bounds.x1);
+  const auto f = line_frame(b, from, tip, line_half_width);
+  if (!f) return;
   for (double gap = 1.0; gap <= max_mm; gap += 1.0)
-    for (double side : {above, below}) {
-      const Vec2 centre = tip + (gap + 0.5 * w) * u;
-      Candidate c{Pose{centre + side * up - rotate(Vec2(cx, 0), rot), rot}, {}, true};
-      c.leaders.push_back({tip, tip + (gap + w + 0.5) * u});
+    for (double side : {f->above, f->below}) {
+      Candidate c{f->pose(tip + (gap + 0.5 * f->w) * f->u, side), {}, true};
+      c.leaders.push_back({tip, tip + (gap + f->w + 0.5) * f->u});
       out.push_back(std::move(c));
     }
 }
@@ -352,19 +362,15 @@ void beyond(std::vector<Candidate>& out, const Block& b, const Vec2& from, const
 /// text, to the side the line points to. For a long label that does not fit along its leader.
 void landing(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& tip,
              double line_half_width, double max_mm = 30) {
-  const Vec2 d = tip - from;
-  const double len = d.norm();
-  if (!(len > 0)) return;
-  const Vec2 u = d / len;
-  const double side = u.x() >= 0 ? 1.0 : -1.0;
-  const double w = b.bounds.x1 - b.bounds.x0;
-  const double clear = kLabelClearanceMm + line_half_width + 0.1;
+  const auto f = line_frame(b, from, tip, line_half_width);
+  if (!f) return;
+  const double side = f->u.x() >= 0 ? 1.0 : -1.0;
   for (double gap = 2.0; gap <= max_mm; gap += 1.0) {
-    const Vec2 elbow = tip + gap * u;
-    const Vec2 shelf_end = elbow + Vec2(side * (w + 1.0), 0);
+    const Vec2 elbow = tip + gap * f->u;
+    const Vec2 shelf_end = elbow + Vec2(side * (f->w + 1.0), 0);
     // Text above the shelf, starting 0.5 mm from the elbow.
     const double x = side > 0 ? elbow.x() + 0.5 - b.bounds.x0 : elbow.x() - 0.5 - b.bounds.x1;
-    Candidate c{Pose{Vec2(x, elbow.y() + clear - b.bounds.y0), 0.0}, {}, true};
+    Candidate c{Pose{Vec2(x, elbow.y() + f->clear - b.bounds.y0), 0.0}, {}, true};
     c.leaders.push_back({tip, elbow, shelf_end});
     out.push_back(std::move(c));
   }

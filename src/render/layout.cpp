@@ -577,14 +577,22 @@ class Builder {
     return out_.layers.size() - 1;
   }
 
+  /// A dimension label's text, shaped and waiting for its candidates (none for empty text).
+  std::optional<Pending> dimension_label(const std::string& text) {
+    const std::size_t labels = ensure(kLabelsLayer);
+    if (text.empty()) return std::nullopt;
+    const Block b = make_block(text, HAlign::left, VAlign::baseline, s_->font_size_pt, s_->font);
+    if (b.empty()) return std::nullopt;
+    return Pending{b, item_->role, labels, ensure(kDimensionsLayer), {}, std::nullopt};
+  }
+
   /// A dimension label centred on from -> to and above it as the text reads: where its builder
   /// put it.
   void label_fixed(const std::string& text, const Vec2& from, const Vec2& to) {
-    const std::size_t labels = ensure(kLabelsLayer);
-    if (text.empty()) return;
-    const Block b = make_block(text, HAlign::left, VAlign::baseline, s_->font_size_pt, s_->font);
-    if (b.empty()) return;
-    Pending p{b, item_->role, labels, ensure(kDimensionsLayer), {}, std::nullopt};
+    std::optional<Pending> pending = dimension_label(text);
+    if (!pending) return;
+    Pending& p = *pending;
+    const Block& b = p.block;
     const Vec2 d = to - from;
     if (!(d.norm() > 0)) return;
     const double rot = readable(d);
@@ -600,11 +608,10 @@ class Builder {
   /// A dimension label along from -> to, movable along the line and beyond `to`.
   void label_along(const std::string& text, const Vec2& from, const Vec2& to, double preferred,
                    double end_clear = 0.5, bool radial = false) {
-    const std::size_t labels = ensure(kLabelsLayer);
-    if (text.empty()) return;
-    const Block b = make_block(text, HAlign::left, VAlign::baseline, s_->font_size_pt, s_->font);
-    if (b.empty()) return;
-    Pending p{b, item_->role, labels, ensure(kDimensionsLayer), {}, std::nullopt};
+    std::optional<Pending> pending = dimension_label(text);
+    if (!pending) return;
+    Pending& p = *pending;
+    const Block& b = p.block;
     const Vec2 d = to - from;
     const double len = d.norm();
     const Vec2 end = len > end_clear ? to - end_clear * d / len : to;

@@ -14,16 +14,19 @@
 // selection of a render (LayerSelection) filters the laid-out layers, so labels are placed the same
 // whatever is shown.
 //
-// The label placer. Movable labels (every dimension label; Text with `movable`) are placed after
-// all other ink is known, in scene order, where their ink (the glyphs' ink boxes) is at least
-// kLabelClearanceMm from other dark ink (a raster of the page at kPlacerPxPerMm, drawn by the
-// Cairo backend with dashes as solid lines; dark = below 70 % grey) and from labels placed
-// before. Candidates, in order of preference: along the dimension line on either side, then beyond
-// its arrow tip with an extension line; for Text, the eight compass positions around its target,
-// then farther out with a leader to the target. The first free candidate wins; when none is free,
-// the least-covered one gets a halo (a paper-coloured box under the text) unless the halo would
-// cover protected ink (vehicle outlines, wheels, wheel paths: halo_may_cover()), in which case the
-// least-covered candidate is used as it is. Deterministic: no randomness, ties broken by order.
+// The label placer. Movable labels (every dimension label unless the Dimension is not `movable`;
+// Text with `movable`) are placed after all other ink is known, in scene order, where their ink
+// (the glyphs' ink boxes) is at least kLabelClearanceMm from other dark ink (a raster of the page
+// at kPlacerPxPerMm, drawn by the Cairo backend with dashes as solid lines; dark = below 70 % grey)
+// and from labels placed before. Candidates, in order of preference: along the dimension line on
+// either side, then beyond its arrow tip with an extension line, then (a radius) on a horizontal
+// landing beyond the tip; for Text, the eight compass positions around its target, then farther out
+// with a leader to the target. A leader may cross line work but never a label placed before it or
+// the edge of the drawing area (such a candidate is the last resort). The first free candidate
+// wins; when none is free, the least-covered one gets a halo (a paper-coloured box under the text)
+// unless the halo would cover protected ink (vehicle outlines, wheels, wheel paths:
+// halo_may_cover()), in which case the least-covered candidate is used as it is. Deterministic: no
+// randomness, ties broken by order.
 #pragma once
 
 #include <string>

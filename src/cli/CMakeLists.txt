@@ -28,7 +28,7 @@ add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
 # in batches of 11 (a unity build), so CLI11 — most of their compile time — is parsed twice
 # instead of once per subcommand.
 set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-offtrack_unity_build(offtrack 11)
+offtrack_unity_build(offtrack 22)
 target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io offtrack::render offtrack::compose
                                        CLI11::CLI11 fmt::fmt offtrack_warnings)
 offtrack_off_hot_path(offtrack)

@@ -12,16 +12,19 @@ function(offtrack_check_sources dir)
   endforeach()
 endfunction()
 
-# A unity build: the files of `target` are compiled together, `batch` at a time, so the heavy
-# headers they share (Eigen, Boost.Odeint/Math, toml++, Catch2, fmt) are parsed once per batch
-# instead of once per file. Batches keep both cores busy and keep an incremental rebuild small.
-# Every file keeps its own anonymous namespace names distinct from its neighbours' for this
-# (a clash is a compile error, never a silent merge). OFFTRACK_UNITY_BUILD=OFF compiles file by file.
+# A unity build: all the files of `target` are compiled as one translation unit, so the heavy
+# headers they share (Eigen, Boost.Odeint/Math, toml++, CLI11, Catch2, fmt) are parsed and their
+# templates compiled once per target instead of once per file. One unit a target measured best:
+# a clean build takes 11 % less CPU than two batches a target, and the targets still keep both
+# cores busy (docs/architecture.md). Every file keeps its own file-scope names distinct from the
+# other files' for this (a clash is a compile error, never a silent merge).
+# OFFTRACK_UNITY_BUILD=OFF compiles file by file.
 #
-#   offtrack_unity_build(<target> <batch size>)
-function(offtrack_unity_build target batch)
+#   offtrack_unity_build(<target>)
+function(offtrack_unity_build target)
+  # Batch size 0: every source of the target in one unity source.
   set_target_properties(${target} PROPERTIES UNITY_BUILD ${OFFTRACK_UNITY_BUILD}
-                                             UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE ${batch})
+                                             UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
 endfunction()
 
 

@@ -25,10 +25,10 @@ set(OFFTRACK_CLI_SOURCES
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_CLI_SOURCES})
 add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
 # The command sits at the top of the build tree: build/offtrack. Its files are compiled together
-# in batches of 11 (a unity build), so CLI11 — most of their compile time — is parsed twice
-# instead of once per subcommand.
+# as one unit (a unity build), so CLI11 — most of their compile time — is parsed once instead
+# of once per subcommand.
 set_target_properties(offtrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-offtrack_unity_build(offtrack 22)
+offtrack_unity_build(offtrack)
 target_link_libraries(offtrack PRIVATE offtrack::geom offtrack::io offtrack::render offtrack::compose
                                        CLI11::CLI11 fmt::fmt offtrack_warnings)
 offtrack_off_hot_path(offtrack)

@@ -20,7 +20,7 @@ set(OFFTRACK_COMPOSE_SOURCES
     vehicle_sketch.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_COMPOSE_SOURCES})
 add_library(offtrack_compose STATIC ${OFFTRACK_COMPOSE_SOURCES})
-offtrack_unity_build(offtrack_compose 16)
+offtrack_unity_build(offtrack_compose)
 offtrack_off_hot_path(offtrack_compose)
 add_library(offtrack::compose ALIAS offtrack_compose)
 set_target_properties(offtrack_compose PROPERTIES EXPORT_NAME compose)

@@ -39,7 +39,7 @@ set(OFFTRACK_GEOM_SOURCES
     work.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_GEOM_SOURCES})
 add_library(offtrack_geom STATIC ${OFFTRACK_GEOM_SOURCES})
-offtrack_unity_build(offtrack_geom 40)
+offtrack_unity_build(offtrack_geom)
 add_library(offtrack::geom ALIAS offtrack_geom)
 set_target_properties(offtrack_geom PROPERTIES EXPORT_NAME geom OUTPUT_NAME offtrack_geom)
 target_include_directories(offtrack_geom PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>

@@ -21,7 +21,7 @@ set(OFFTRACK_IO_SOURCES
     vehicle_file.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_IO_SOURCES})
 add_library(offtrack_io STATIC ${OFFTRACK_IO_SOURCES})
-offtrack_unity_build(offtrack_io 20)
+offtrack_unity_build(offtrack_io)
 offtrack_off_hot_path(offtrack_io)
 add_library(offtrack::io ALIAS offtrack_io)
 set_target_properties(offtrack_io PROPERTIES EXPORT_NAME io)

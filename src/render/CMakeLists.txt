@@ -21,7 +21,7 @@ set(OFFTRACK_RENDER_SOURCES
     text_metrics.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_RENDER_SOURCES})
 add_library(offtrack_render STATIC ${OFFTRACK_RENDER_SOURCES})
-offtrack_unity_build(offtrack_render 16)
+offtrack_unity_build(offtrack_render)
 add_library(offtrack::render ALIAS offtrack_render)
 set_target_properties(offtrack_render PROPERTIES EXPORT_NAME render)
 target_include_directories(offtrack_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>

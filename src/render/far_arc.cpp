@@ -8,8 +8,6 @@ namespace offtrack::render {
 
 namespace {
 
-constexpr double two_pi = 2 * std::numbers::pi;
-
 /// |view.centre - c|, without overflow for coordinates beyond 1e154.
 double distance(const Vec2& c, const ViewDisc& view) {
   return std::hypot(view.centre.x() - c.x(), view.centre.y() - c.y());

@@ -18,7 +18,6 @@ constexpr double kCaptionPt = 9.0, kLegendPt = 7.0;  // the report style's capti
 constexpr double caption_line = kCaptionPt * 1.25 * mm_per_pt;
 constexpr double kLegendSampleMm = 10.0;  // at least one dash period of every figure role
 constexpr double legend_row = 3.3;
-constexpr double two_pi = 6.283185307179586;
 // A segment of a sampled curve longer than this (paper mm) with both ends outside the box is a
 // jump, not a piece of the curve (plot.hpp).
 constexpr double kLeaveMm = 2.0;

@@ -15,13 +15,17 @@ target_compile_definitions(offtrack_test_common INTERFACE
   OFFTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   $<$<TARGET_EXISTS:offtrack>:OFFTRACK_BINARY="$<TARGET_FILE:offtrack>">)
 
-# The suites' own code (the cases, their oracles and Catch2's runner) is compiled at -O1 in
+# The suites' own code (the cases and their oracles) is compiled at -O1 in
 # Release: it is mostly Catch2's assertion templates, -O1 takes about a fifth off its compile time,
 # and the code under test keeps the build type's flags. Not -O0: the oracles use Eigen, which
 # runs up to 50 times slower unoptimised (measured: the raster-oracle cases took minutes).
 target_compile_options(offtrack_test_common INTERFACE $<$<CONFIG:Release>:-O1>)
 add_library(offtrack_catch_main OBJECT catch_main.cpp)
 target_link_libraries(offtrack_catch_main PUBLIC offtrack_test_common)
+# Catch2's runner (the framework's implementation, not code under test) at -O0: 14 CPU-s instead
+# of 20 at -O1; it only registers, filters and reports the cases.
+# (A source property: it comes after the suites' -O1 on the command line.)
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O0>)
 # The precompiled header has a target of its own (catch_main.cpp defines CATCH_CONFIG_MAIN before
 # including Catch2, so it cannot use it); pch.cpp is empty.
 add_library(offtrack_test_pch OBJECT pch.cpp)

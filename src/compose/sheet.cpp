@@ -49,6 +49,24 @@ std::string exit_note(const geom::DesignTurn& d, io::Units u) {
   return fmt::format("Exit straight {} (as stated)", format_length(d.exit, u));
 }
 
+/// One run as a sheet shows it: the vehicle solved along its path from its start headings
+/// (radians; empty: aligned), swept to `tolerance` (metres) and measured.
+struct Solved {
+  geom::Trajectory traj;
+  geom::SweptPath swept;
+  geom::Metrics metrics;
+};
+
+Solved solve_sweep_measure(const geom::Vehicle& v, const geom::Path& path,
+                           const std::vector<double>& headings, double tolerance) {
+  geom::SolveOptions so;
+  so.initial_headings = headings;
+  geom::Trajectory traj = geom::solve(v, path, so);
+  geom::SweptPath swept = geom::sweep(traj, {tolerance});
+  geom::Metrics metrics = geom::analyze(traj, swept);
+  return Solved{std::move(traj), std::move(swept), std::move(metrics)};
+}
+
 }  // namespace
 
 render::PageSetup sheet_page(const io::TemplateFile& t, const SheetChoices& c) {
@@ -102,15 +120,11 @@ std::vector<RunResult> solve_runs(const io::TemplateFile& t, const SheetChoices&
   std::vector<RunResult> out;
   out.reserve(t.runs.size());
   for (const io::TemplateRun& r : t.runs) {
-    geom::SolveOptions so;
-    so.initial_headings = r.unit_headings;
-    geom::Trajectory traj = geom::solve(r.vehicle.vehicle, r.path, so);
-    geom::SweptPath swept = geom::sweep(traj, {choices.tolerance});
-    geom::Metrics metrics = geom::analyze(traj, swept);
+    Solved run = solve_sweep_measure(r.vehicle.vehicle, r.path, r.unit_headings, choices.tolerance);
     PlanCheck check;
-    if (choices.plan) check = check_plan(*choices.plan, r.origin, traj, swept);
-    out.push_back(RunResult{r.name, r.style, std::move(traj), std::move(swept), std::move(metrics),
-                            std::move(check), r.origin});
+    if (choices.plan) check = check_plan(*choices.plan, r.origin, run.traj, run.swept);
+    out.push_back(RunResult{r.name, r.style, std::move(run.traj), std::move(run.swept),
+                            std::move(run.metrics), std::move(check), r.origin});
   }
   return out;
 }
@@ -175,11 +189,11 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
                   const SheetChoices& choices) {
   const render::PageSetup page = sheet_page(t, choices);
 
-  geom::SolveOptions so;
-  so.initial_headings = t.unit_headings;
-  geom::Trajectory traj = geom::solve(t.vehicle.vehicle, t.path, so);
-  geom::SweptPath swept = geom::sweep(traj, {choices.tolerance});
-  geom::Metrics metrics = geom::analyze(traj, swept);
+  Solved main_run =
+      solve_sweep_measure(t.vehicle.vehicle, t.path, t.unit_headings, choices.tolerance);
+  geom::Trajectory& traj = main_run.traj;
+  geom::SweptPath& swept = main_run.swept;
+  geom::Metrics& metrics = main_run.metrics;
 
   SheetInput in;
   in.trajectory = &traj;

@@ -8,12 +8,21 @@ option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
 # The benchmarks (bench/) print tables for the issue notes; a user's build does not need them, and
 # CI builds them (.ci/run) so they keep compiling.
 option(OFFTRACK_BUILD_BENCH "Build the benchmarks" OFF)
-option(OFFTRACK_UNITY_BUILD "Compile each library's, the command's and each test suite's files together
-       in batches (a unity build: cmake/OfftrackSources.cmake)" ON)
+option(OFFTRACK_UNITY_BUILD "Compile each folder's files together as one unit (a unity build;
+       the default compiles file by file: cmake/OfftrackSources.cmake)" OFF)
 option(OFFTRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# ccache, when it is installed (never required): a rebuild of unchanged files is a cache hit. The
+# sloppiness lets it cache the precompiled headers' users.
+find_program(OFFTRACK_CCACHE ccache)
+if(OFFTRACK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${OFFTRACK_CCACHE})
 endif()
 
 set(CMAKE_CXX_STANDARD 20)
@@ -59,18 +68,17 @@ set(OFFTRACK_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/offtrack)
 # The fonts the Cairo backend loads (Debian fonts-dejavu-core).
 set(OFFTRACK_FONT_DIR /usr/share/fonts/truetype/dejavu CACHE PATH "Directory of the DejaVu fonts")
 
-# Installs the public headers of src/<area> under include/offtrack/<area>.
-function(offtrack_install_headers area)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${area}/
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/offtrack/${area} COMPONENT dev
-          FILES_MATCHING PATTERN "*.hpp")
-endfunction()
+# <offtrack/version.hpp> for library users and the command (every library exports its folder).
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/offtrack/version.hpp @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/include/offtrack/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/offtrack COMPONENT dev)
 
-add_subdirectory(src/geom)
-add_subdirectory(src/io)
-add_subdirectory(src/render)
-add_subdirectory(src/compose)
-add_subdirectory(src/cli)
+add_subdirectory(src/offtrack/base)
+add_subdirectory(src/offtrack/geom)
+add_subdirectory(src/offtrack/io)
+add_subdirectory(src/offtrack/render)
+add_subdirectory(src/offtrack/compose)
+add_subdirectory(src/offtrack/cli)
 
 if(OFFTRACK_BUILD_TESTS)
   enable_testing()

@@ -10,10 +10,10 @@
 #include <cmath>
 #include <functional>
 
-#include "geom/bicycle_grid.hpp"
-#include "geom/bicycle_pitch.hpp"
-#include "geom/bicycle_quartic.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/bicycle/grid.hpp"
+#include "offtrack/geom/bicycle/pitch.hpp"
+#include "offtrack/geom/bicycle/quartic.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::geom::bicycle;

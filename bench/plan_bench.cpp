@@ -1,5 +1,5 @@
 // Conflicts against a plan: n obstacle segments against the WB-67 180-degree design-turn
-// envelope (offset by 0.5 m clearance), found through the edge grid of geom/clearance.hpp.
+// envelope (offset by 0.5 m clearance), found through the edge grid of geom/swept/clearance.hpp.
 // Prints a table: segments, conflicts found, time per call (best of 5), time / (n log n).
 // Obstacles are kerb-like polylines of 1 m segments on a jittered grid covering the turn and its
 // surroundings, so a share of them crosses the envelope. Target: < 100 ms at 10 000 segments.
@@ -10,11 +10,11 @@
 #include <cmath>
 #include <random>
 
-#include "geom/clearance.hpp"
-#include "geom/design_turn.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/path/design_turn.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/clearance.hpp"
+#include "offtrack/geom/swept/swept.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 using namespace offtrack;
 

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "compose/style_file.hpp"
-#include "compose/template_sheet.hpp"
-#include "geom/metrics.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "io/template_file.hpp"
-#include "render/render.hpp"
+#include "offtrack/compose/style_file.hpp"
+#include "offtrack/compose/template_sheet.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/metrics.hpp"
+#include "offtrack/geom/swept/swept.hpp"
+#include "offtrack/io/template_file.hpp"
+#include "offtrack/render/render.hpp"
 
 using namespace offtrack;
 using clock_type = std::chrono::steady_clock;
@@ -131,14 +131,14 @@ int main() {
     in.units = t.units;
     for (double s = 0; s < t.path.length(); s += t.path.length() / 6) in.outline_s.push_back(s);
     render::PageSetup page;
-    page.paper = render::parse_paper(t.units == io::Units::ft ? "ANSI B" : "A3");
+    page.paper = render::parse_paper(t.units == offtrack::Units::ft ? "ANSI B" : "A3");
     render::Scene scene;
     render::Placement pl;
     const double sheet_ms = median_ms(reps, [&] {
       scene = compose::template_drawing(in, style);
       const render::PageSetup d = compose::drawing_page(page);
-      const auto sys = t.units == io::Units::ft ? render::Scale::System::us_engineering
-                                                : render::Scale::System::metric;
+      const auto sys = t.units == offtrack::Units::ft ? render::Scale::System::us_engineering
+                                                      : render::Scale::System::metric;
       pl = render::place_centred(render::world_bounds(scene),
                                  *render::fit_scale(render::world_bounds(scene), d, sys),
                                  d.drawable());

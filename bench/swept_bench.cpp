@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/swept.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 using namespace offtrack;
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "geom/solve.hpp"
-#include "io/path_file.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/io/path_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 using namespace offtrack;
 

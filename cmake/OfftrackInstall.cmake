@@ -10,7 +10,7 @@ include(CMakePackageConfigHelpers)
 
 set(OFFTRACK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/offtrack)
 
-install(TARGETS offtrack_geom offtrack_io offtrack_render offtrack_compose EXPORT offtrackTargets
+install(TARGETS offtrack_base offtrack_geom offtrack_io offtrack_render offtrack_compose EXPORT offtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(EXPORT offtrackTargets NAMESPACE offtrack:: DESTINATION ${OFFTRACK_INSTALL_CMAKEDIR}
         COMPONENT dev)

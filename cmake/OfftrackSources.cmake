@@ -1,9 +1,13 @@
+# How the project's targets are built: explicit source lists, file-by-file compilation with one
+# precompiled header a library, and the -O level off the hot path (docs/architecture.md, "Build").
+
 # Explicit source lists (no globbing at build time), with one configure-time check so that a file
-# added to a directory but not to its list is reported by name instead of as a link error.
+# added to a directory (or one of its rooms) but not to its list is reported by name instead of as
+# a link error.
 #
-#   offtrack_check_sources(<dir> <listed files...>)
+#   offtrack_check_sources(<dir> <listed files, relative to dir...>)
 function(offtrack_check_sources dir)
-  file(GLOB present RELATIVE ${dir} ${dir}/*.cpp)
+  file(GLOB_RECURSE present RELATIVE ${dir} ${dir}/*.cpp)
   foreach(file ${present})
     if(NOT file IN_LIST ARGN)
       message(FATAL_ERROR "${dir}/${file} is not in the source list of ${dir}/CMakeLists.txt: "
@@ -12,21 +16,42 @@ function(offtrack_check_sources dir)
   endforeach()
 endfunction()
 
-# A unity build: all the files of `target` are compiled as one translation unit, so the heavy
-# headers they share (Eigen, Boost.Odeint/Math, toml++, CLI11, Catch2, fmt) are parsed and their
-# templates compiled once per target instead of once per file. One unit a target measured best:
-# a clean build takes 11 % less CPU than two batches a target, and the targets still keep both
-# cores busy (docs/architecture.md). Every file keeps its own file-scope names distinct from the
-# other files' for this (a clash is a compile error, never a silent merge).
-# OFFTRACK_UNITY_BUILD=OFF compiles file by file.
+# Every library, the command and every test suite compiles file by file (the default), so that an
+# edit rebuilds the files that include what changed and nothing else, and compile_commands.json
+# lists every source. What a unity build saved, parsing the heavy headers once per target, is
+# mostly won back by one precompiled header a target (offtrack_precompile). With
+# OFFTRACK_UNITY_BUILD=ON each folder (a geom room, a layer, a test suite) is one unity unit
+# instead; measured against file by file in the issue-17 note, and compiled by CI so it keeps
+# building. In unity mode, names at file scope must be unique within a folder.
 #
 #   offtrack_unity_build(<target>)
 function(offtrack_unity_build target)
-  # Batch size 0: every source of the target in one unity source.
-  set_target_properties(${target} PROPERTIES UNITY_BUILD ${OFFTRACK_UNITY_BUILD}
-                                             UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
+  if(NOT OFFTRACK_UNITY_BUILD)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  get_target_property(sources ${target} SOURCES)
+  get_target_property(dir ${target} SOURCE_DIR)
+  foreach(source ${sources})
+    if(source MATCHES "^\\$<" OR NOT source MATCHES "\\.cpp$")
+      continue()
+    endif()
+    get_filename_component(folder ${source} DIRECTORY)
+    if(folder STREQUAL "")
+      set(folder ".")
+    endif()
+    string(MAKE_C_IDENTIFIER "${target}_${folder}" group)
+    set_source_files_properties(${source} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP ${group})
+  endforeach()
 endfunction()
 
+# One precompiled header for a target: the heavy third-party and standard headers most of its
+# files include. A precompiled header changes no result (it is the same text, parsed once).
+#
+#   offtrack_precompile(<target> <header...>)
+function(offtrack_precompile target)
+  target_precompile_headers(${target} PRIVATE ${ARGN})
+endfunction()
 
 # Code off the hot path — the readers, the composition of scenes and the command, which parse
 # small files and options and arrange a few thousand drawing items — is compiled at -O1 in
@@ -37,4 +62,32 @@ endfunction()
 #   offtrack_off_hot_path(<target>)
 function(offtrack_off_hot_path target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
+
+# The public headers of src/offtrack/<area> (and its rooms) under include/offtrack/<area>; the
+# headers named in `internal` (paths relative to the area, marked "Internal:" in their first line)
+# are not installed: no public header includes them.
+#
+#   offtrack_install_headers(<area> [INTERNAL <header...>])
+function(offtrack_install_headers area)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "INTERNAL")
+  set(excludes "")
+  foreach(header ${arg_INTERNAL})
+    string(REPLACE "." "\\." pattern "/${header}$")
+    list(APPEND excludes REGEX ${pattern} EXCLUDE)
+  endforeach()
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/offtrack/${area}/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/offtrack/${area} COMPONENT dev
+          FILES_MATCHING PATTERN "*.hpp" ${excludes})
+endfunction()
+
+# The include directories every library exports: src/ in the build tree (headers are included
+# as "offtrack/<area>/..."), include/ of the prefix when installed, and the generated headers
+# (offtrack/version.hpp).
+#
+#   offtrack_library_includes(<target>)
+function(offtrack_library_includes target)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                              $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endfunction()

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "fuzz_support.hpp"
-#include "geom/bicycle_params.hpp"
-#include "io/bicycle_params_file.hpp"
-#include "io/error.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/geom/bicycle/params.hpp"
+#include "offtrack/io/bicycle_params_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const std::invalid_argument&) {
       std::abort();  // the reader accepted what the engine refuses
     }
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 // Shared by the libFuzzer targets: the contract every target checks. An input may be refused only
-// with io::InputError or (from the engine's own argument checks, work caps included)
+// with offtrack::InputError or (from the engine's own argument checks, work caps included)
 // std::invalid_argument; anything else escaping — another exception, a crash, a sanitizer report,
 // a non-finite number in a result — is a bug, and libFuzzer records the input as a crasher.
 #pragma once

@@ -1,7 +1,7 @@
 // libFuzzer target: the path reader on arbitrary bytes, then every boundary pose of the path.
 #include "fuzz_support.hpp"
-#include "io/error.hpp"
-#include "io/path_file.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/io/path_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       offtrack::fuzz::require_finite(pose.position.y(), "y");
       offtrack::fuzz::require_finite(pose.heading, "heading");
     }
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   }
   return 0;
 }

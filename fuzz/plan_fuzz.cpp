@@ -1,8 +1,8 @@
 // libFuzzer target: the plan readers (io/dxf_plan_reader, io/geojson_plan_reader, through
 // read_plan) on arbitrary bytes. The first byte chooses the form: a DXF (the bytes after it are
 // the file) or GeoJSON (the bytes after it follow a leading '{'), and whether units are given.
-// A plan may be refused only with io::InputError; every vertex and bulge of an accepted plan must
-// be finite, with one bulge per vertex.
+// A plan may be refused only with offtrack::InputError; every vertex and bulge of an accepted plan
+// must be finite, with one bulge per vertex.
 #include <unistd.h>
 
 #include <filesystem>
@@ -11,8 +11,8 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "io/error.hpp"
-#include "io/plan.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/io/plan.hpp"
 
 namespace {
 
@@ -51,7 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       for (double b : s.bulges) offtrack::fuzz::require_finite(b, "bulge");
     }
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   }
   return 0;
 }

@@ -1,14 +1,14 @@
 // libFuzzer target, structure-aware: a Scene of every shape kind with fuzzed coordinates, radii,
 // angles, spacings and texts (numbers.hpp), rendered to memory as SVG, PDF, PNG or DXF at a fuzzed
-// scale. A scene may be refused (std::invalid_argument from validate(), io::InputError for the
-// page); nothing else may escape, and the output must be non-empty.
+// scale. A scene may be refused (std::invalid_argument from validate(), offtrack::InputError for
+// the page); nothing else may escape, and the output must be non-empty.
 #include <cstdlib>
 #include <stdexcept>
 
 #include "fuzz_support.hpp"
-#include "io/error.hpp"
 #include "numbers.hpp"
-#include "render/render.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/render/render.hpp"
 
 namespace {
 
@@ -90,7 +90,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string bytes =
         render::render_to_memory(scene, style, page, placement, format, options);
     if (bytes.empty()) std::abort();
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   } catch (const std::invalid_argument&) {
   }
   return 0;

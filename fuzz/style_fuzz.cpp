@@ -1,12 +1,12 @@
 // libFuzzer target: the style reader on arbitrary bytes.
-#include "compose/style_file.hpp"
 #include "fuzz_support.hpp"
-#include "io/error.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/compose/style_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     (void)offtrack::compose::read_style_string(offtrack::fuzz::text_of(data, size), "s.toml");
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   }
   return 0;
 }

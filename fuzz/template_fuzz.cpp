@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "fuzz_support.hpp"
-#include "io/error.hpp"
-#include "io/template_file.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/io/template_file.hpp"
 
 namespace {
 
@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto t = offtrack::io::read_template(file.string());
     offtrack::fuzz::require_finite(t.path.length(), "path length");
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   }
   return 0;
 }

@@ -7,14 +7,14 @@
 #include <stdexcept>
 
 #include "fuzz_support.hpp"
-#include "geom/metrics.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "geom/work.hpp"
-#include "io/error.hpp"
-#include "io/path_file.hpp"
-#include "io/vehicle_file.hpp"
 #include "numbers.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/solve/work.hpp"
+#include "offtrack/geom/swept/metrics.hpp"
+#include "offtrack/geom/swept/swept.hpp"
+#include "offtrack/io/path_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 namespace {
 
@@ -110,7 +110,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require_finite(m.max_steer, "max steer");
     for (double x : m.max_offtracking) require_finite(x, "offtracking");
     for (double x : m.max_articulation) require_finite(x, "articulation");
-  } catch (const io::InputError&) {
+  } catch (const offtrack::InputError&) {
   } catch (const std::invalid_argument&) {
   }
   return 0;

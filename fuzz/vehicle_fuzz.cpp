@@ -1,7 +1,7 @@
 // libFuzzer target: the vehicle reader on arbitrary bytes.
 #include "fuzz_support.hpp"
-#include "io/error.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       offtrack::fuzz::require_finite(u.wheelbase, "wheelbase");
       offtrack::fuzz::require_finite(u.hitch, "hitch");
     }
-  } catch (const offtrack::io::InputError&) {
+  } catch (const offtrack::InputError&) {
   }
   return 0;
 }

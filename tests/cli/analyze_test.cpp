@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "geom/metrics.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "io/path_file.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/metrics.hpp"
+#include "offtrack/geom/swept/swept.hpp"
+#include "offtrack/io/path_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 #include "run.hpp"
 
 using offtrack::test::ft;
@@ -66,7 +66,7 @@ TEST_CASE("cli.analyze.sayers_table1_90_degree_turn_json") {
 
   // 1. The command prints what the library computes for the same files and its defaults
   //    (adaptive solver at 1e-8 m, envelope 5 mm, metrics every 0.05 m). JSON numbers round-trip
-  //    (io::format_number), so the only difference allowed is the unit conversion: 1e-12
+  //    (offtrack::format_number), so the only difference allowed is the unit conversion: 1e-12
   //    relative.
   const offtrack::geom::Metrics m = library_metrics(table1, turn90);
   REQUIRE(m.arc);

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "geom/corner.hpp"
+#include "offtrack/geom/theory/corner.hpp"
 #include "run.hpp"
 
 using offtrack::test::run;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "geom/steady.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/theory/steady.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 #include "run.hpp"
 
 using offtrack::test::ft;

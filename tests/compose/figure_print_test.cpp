@@ -10,11 +10,11 @@
 #include <string>
 #include <variant>
 
-#include "compose/figures.hpp"
-#include "compose/style_file.hpp"
-#include "io/vehicle_file.hpp"
-#include "render/layout.hpp"
-#include "render/math_text.hpp"
+#include "offtrack/compose/figures.hpp"
+#include "offtrack/compose/style_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
+#include "offtrack/render/layout.hpp"
+#include "offtrack/render/math_text.hpp"
 
 using namespace offtrack::render;
 using namespace offtrack::compose;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <variant>
 
-#include "compose/figures.hpp"
-#include "geom/bresse.hpp"
-#include "geom/euler_savary_point.hpp"
+#include "offtrack/compose/figures.hpp"
+#include "offtrack/geom/theory/bresse.hpp"
+#include "offtrack/geom/theory/euler_savary_point.hpp"
 
 using namespace offtrack;
 using namespace offtrack::compose;

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <string>
 
-#include "compose/figures.hpp"
-#include "compose/figures_sayers.hpp"
-#include "geom/solve.hpp"
-#include "geom/steady.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/compose/figures.hpp"
+#include "offtrack/compose/figures_sayers.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/steady.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 using namespace offtrack;
 using namespace offtrack::compose;

@@ -9,10 +9,10 @@
 #include <string>
 
 #include "cli/run.hpp"
-#include "compose/figures.hpp"
-#include "compose/style_file.hpp"
-#include "io/vehicle_file.hpp"
-#include "render/render.hpp"
+#include "offtrack/compose/figures.hpp"
+#include "offtrack/compose/style_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
+#include "offtrack/render/render.hpp"
 
 using namespace offtrack::render;
 using namespace offtrack::compose;

@@ -3,11 +3,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "compose/figures.hpp"
-#include "compose/figures_wang.hpp"
-#include "geom/bicycle_grid.hpp"
-#include "geom/bicycle_pitch.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/compose/figures.hpp"
+#include "offtrack/compose/figures_wang.hpp"
+#include "offtrack/geom/bicycle/grid.hpp"
+#include "offtrack/geom/bicycle/pitch.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 using namespace offtrack;
 using namespace offtrack::compose;

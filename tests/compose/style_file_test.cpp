@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 
-#include "compose/style_file.hpp"
-#include "io/error.hpp"
-#include "render/style.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/compose/style_file.hpp"
+#include "offtrack/render/style.hpp"
 
 using namespace offtrack::render;
 using namespace offtrack::compose;
@@ -16,7 +16,7 @@ const std::string shipped_styles = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
 std::string error_of(const std::string& text) {
   try {
     read_style_string(text, "bad.toml");
-  } catch (const offtrack::io::InputError& e) {
+  } catch (const offtrack::InputError& e) {
     return e.what();
   }
   return "(no error)";
@@ -104,7 +104,7 @@ TEST_CASE("compose.style_file.finder_by_name_and_by_path") {
   try {
     find_style("ashto", shipped_styles);
     FAIL("no error");
-  } catch (const offtrack::io::InputError& e) {
+  } catch (const offtrack::InputError& e) {
     const std::string msg = e.what();
     CHECK_THAT(msg, Contains("unknown style 'ashto'"));
     CHECK_THAT(msg, Contains("did you mean 'aashto'"));

@@ -8,10 +8,10 @@
 #include <numbers>
 #include <utility>
 
-#include "geom/bicycle_chain.hpp"
-#include "geom/bicycle_pitch.hpp"
-#include "geom/jet.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/bicycle/chain.hpp"
+#include "offtrack/geom/bicycle/pitch.hpp"
+#include "offtrack/geom/core/jet.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 // The cases live in the namespace under test (no file-scope using-directive: in a unity build it
 // would reach the next file).

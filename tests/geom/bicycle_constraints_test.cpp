@@ -7,10 +7,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/bicycle_constraints.hpp"
-#include "geom/bicycle_pitch.hpp"
-#include "geom/jet.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/bicycle/constraints.hpp"
+#include "offtrack/geom/bicycle/pitch.hpp"
+#include "offtrack/geom/core/jet.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 // The cases live in the namespace under test (no file-scope using-directive: in a unity build it
 // would reach the next file).

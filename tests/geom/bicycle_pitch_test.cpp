@@ -8,9 +8,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "geom/bicycle_chain.hpp"
-#include "geom/bicycle_pitch.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/bicycle/chain.hpp"
+#include "offtrack/geom/bicycle/pitch.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 // The cases live in the namespace under test (no file-scope using-directive: in a unity build it
 // would reach the next file).

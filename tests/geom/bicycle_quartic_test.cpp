@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/bicycle_pitch.hpp"
-#include "geom/bicycle_quartic.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/bicycle/pitch.hpp"
+#include "offtrack/geom/bicycle/quartic.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 // The cases live in the namespace under test (no file-scope using-directive: in a unity build it
 // would reach the next file).

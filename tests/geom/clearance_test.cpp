@@ -1,9 +1,9 @@
-// Clearance offset and conflicts (geom/clearance.hpp) against closed forms.
+// Clearance offset and conflicts (geom/swept/clearance.hpp) against closed forms.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "geom/clearance.hpp"
+#include "offtrack/geom/swept/clearance.hpp"
 
 using namespace offtrack;
 using geom::Vec2;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "geom/convex_overlap.hpp"
+#include "offtrack/geom/swept/convex_overlap.hpp"
 
 using namespace offtrack::geom;
 

@@ -2,10 +2,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/corner.hpp"
 #include "geom/oracles.hpp"
-#include "geom/solve.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/corner.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::test;

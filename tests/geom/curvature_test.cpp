@@ -5,12 +5,12 @@
 #include <cmath>
 #include <vector>
 
-#include "geom/bresse.hpp"
 #include "geom/oracles.hpp"
-#include "geom/plane_curve.hpp"
-#include "geom/solve.hpp"
-#include "geom/tractrix_curves.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/core/plane_curve.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/bresse.hpp"
+#include "offtrack/geom/theory/tractrix_curves.hpp"
 
 using namespace offtrack::geom;
 using offtrack::test::figliolini_circular_B;

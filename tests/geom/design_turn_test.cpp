@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "geom/design_turn.hpp"
-#include "geom/solve.hpp"
-#include "geom/turn_radii.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/geom/path/design_turn.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/turn_radii.hpp"
 #include "test_units.hpp"
 
 using namespace offtrack::geom;

@@ -5,10 +5,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/bresse.hpp"
-#include "geom/euler_savary_point.hpp"
-#include "geom/plane_curve.hpp"
-#include "geom/tractrix_curves.hpp"
+#include "offtrack/geom/core/plane_curve.hpp"
+#include "offtrack/geom/theory/bresse.hpp"
+#include "offtrack/geom/theory/euler_savary_point.hpp"
+#include "offtrack/geom/theory/tractrix_curves.hpp"
 
 using namespace offtrack::geom;
 using tractrix::Branch;

@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/euler_savary.hpp"
-#include "geom/solve.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/euler_savary.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::test;

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/swept.hpp"
 #include "vehicles.hpp"
 
 using namespace offtrack;

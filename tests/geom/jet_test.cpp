@@ -10,8 +10,8 @@
 #include <functional>
 #include <numbers>
 
-#include "geom/jet.hpp"
-#include "geom/plane_curve.hpp"
+#include "offtrack/geom/core/jet.hpp"
+#include "offtrack/geom/core/plane_curve.hpp"
 
 using offtrack::geom::Jet;
 

@@ -6,11 +6,11 @@
 #include <limits>
 #include <stdexcept>
 
-#include "geom/metrics.hpp"
 #include "geom/oracles.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/metrics.hpp"
+#include "offtrack/geom/swept/swept.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::test;

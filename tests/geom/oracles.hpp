@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "geom/vec.hpp"
+#include "offtrack/geom/core/vec.hpp"
 
 namespace offtrack::test {
 

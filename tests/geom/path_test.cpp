@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "geom/fresnel.hpp"
-#include "geom/path.hpp"
 #include "geom/quadrature.hpp"
+#include "offtrack/geom/core/fresnel.hpp"
+#include "offtrack/geom/path/path.hpp"
 
 using namespace offtrack::geom;
 using offtrack::test::integrate;

@@ -1,10 +1,10 @@
-// Paths from drawn polylines (geom/plan_path.hpp): exact following of lines and bulge arcs,
+// Paths from drawn polylines (geom/path/plan_path.hpp): exact following of lines and bulge arcs,
 // chaining in any order and direction, fillets tangent to both legs, steering transitions.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "geom/plan_path.hpp"
+#include "offtrack/geom/path/plan_path.hpp"
 
 using namespace offtrack;
 using geom::Vec2;

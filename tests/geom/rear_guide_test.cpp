@@ -1,11 +1,11 @@
-// Rear-guided paths (geom/rear_guide.hpp): the single-unit circle closed form and the forward
+// Rear-guided paths (geom/path/rear_guide.hpp): the single-unit circle closed form and the forward
 // re-simulation oracle (solve() on the solved lead path puts the last rear axle back on the guide).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "geom/rear_guide.hpp"
-#include "geom/solve.hpp"
+#include "offtrack/geom/path/rear_guide.hpp"
+#include "offtrack/geom/solve/solve.hpp"
 #include "vehicles.hpp"
 
 using namespace offtrack;

@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/solve.hpp"
-#include "geom/steady.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/steady.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::test;

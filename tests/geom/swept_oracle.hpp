@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "geom/swept.hpp"
+#include "offtrack/geom/swept/swept.hpp"
 
 namespace offtrack::test {
 

@@ -8,10 +8,10 @@
 #include <random>
 #include <stdexcept>
 
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
 #include "geom/swept_oracle.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/swept.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::test;

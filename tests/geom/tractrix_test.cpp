@@ -2,10 +2,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/exact_tractrix.hpp"
 #include "geom/oracles.hpp"
-#include "geom/solve.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/exact_tractrix.hpp"
+#include "offtrack/geom/solve/solve.hpp"
 
 using namespace offtrack::geom;
 using namespace offtrack::test;

@@ -4,10 +4,10 @@
 // (swept.hpp), a translation by 1e6 m changes the results by rounding only.
 #include <catch2/catch.hpp>
 
-#include "geom/metrics.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "geom/vec.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/metrics.hpp"
+#include "offtrack/geom/swept/swept.hpp"
 #include "vehicles.hpp"
 
 using namespace offtrack;

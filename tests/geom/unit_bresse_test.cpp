@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/bresse.hpp"
-#include "geom/solve.hpp"
-#include "geom/unit_bresse.hpp"
 #include "geom/vehicles.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/bresse.hpp"
+#include "offtrack/geom/theory/unit_bresse.hpp"
 
 using namespace offtrack::geom;
 using offtrack::test::single;

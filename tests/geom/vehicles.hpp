@@ -1,7 +1,7 @@
 // Vehicles used by the geometry tests, in SI.
 #pragma once
 
-#include "geom/vehicle.hpp"
+#include "offtrack/geom/vehicle/vehicle.hpp"
 #include "test_units.hpp"
 
 namespace offtrack::test {

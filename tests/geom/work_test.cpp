@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "geom/adaptive.hpp"
-#include "geom/piecewise_model.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "geom/vec.hpp"
-#include "geom/work.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/geom/solve/adaptive.hpp"
+#include "offtrack/geom/solve/piecewise_model.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/solve/work.hpp"
+#include "offtrack/geom/swept/swept.hpp"
 #include "vehicles.hpp"
 
 using namespace offtrack;

@@ -14,7 +14,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 cmake --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
 for f in bin/offtrack lib/libofftrack_geom.a lib/cmake/offtrack/offtrackConfig.cmake \
-         lib/cmake/offtrack/offtrackConfigVersion.cmake include/offtrack/geom/path.hpp \
+         lib/cmake/offtrack/offtrackConfigVersion.cmake include/offtrack/geom/path/path.hpp include/offtrack/version.hpp \
          share/offtrack/styles share/offtrack/templates/aashto/p.toml; do
   [ -e "$tmp/prefix/$f" ] || { echo "consumer_test: missing from the install: $f" >&2; exit 1; }
 done

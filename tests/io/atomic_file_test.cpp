@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/error.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using offtrack::io::AtomicOutput;
@@ -74,7 +74,7 @@ TEST_CASE("io.atomic_file.refuses_to_overwrite_an_input") {
   CHECK_THROWS_WITH(AtomicOutput(other, {in}),
                     Catch::Contains("option '-o': refusing to overwrite input file"));
   fs::create_hard_link(in, t.dir / "link.toml");
-  CHECK_THROWS_AS(AtomicOutput((t.dir / "link.toml").string(), {in}), offtrack::io::InputError);
+  CHECK_THROWS_AS(AtomicOutput((t.dir / "link.toml").string(), {in}), offtrack::InputError);
   CHECK(slurp(in) == "x = 1\n");
 }
 

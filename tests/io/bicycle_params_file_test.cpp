@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/vec.hpp"
-#include "io/bicycle_params_file.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/io/bicycle_params_file.hpp"
 
-using offtrack::io::InputError;
+using offtrack::InputError;
 using offtrack::io::read_bicycle_params_string;
 
 namespace {

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "io/vehicle_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
+using offtrack::Units;
 using offtrack::io::read_vehicle;
-using offtrack::io::Units;
 
 namespace {
 
@@ -183,7 +183,7 @@ TEST_CASE("io.design_vehicles.overall_lengths_and_overhangs_match_the_data") {
   for (const auto& e : expected) {
     INFO(e.file);
     const auto vf = read_vehicle(dir + e.file);
-    const double to_file = 1.0 / offtrack::io::metres_per(vf.units);
+    const double to_file = 1.0 / offtrack::metres_per(vf.units);
     const double overall = overall_length(vf.vehicle) * to_file;
     CHECK(overall == Approx(e.overall).margin(1e-9));
     if (!std::isnan(e.published))

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <thread>
 
-#include "io/atomic_file.hpp"
-#include "io/error.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using offtrack::io::AtomicOutput;

@@ -2,10 +2,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/vec.hpp"
-#include "io/path_file.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/io/path_file.hpp"
 
-using offtrack::io::InputError;
+using offtrack::InputError;
 using offtrack::io::read_path_string;
 
 namespace {

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/plan.hpp"
+#include "offtrack/io/plan.hpp"
 
 using namespace offtrack;
 
@@ -43,7 +43,7 @@ TEST_CASE("io.plan.missing_layer_lists_the_layers", "[io]") {
   try {
     (void)p.on_layer("KERBS", {"t.toml", 3, 7}, "follow.layer");
     FAIL("no error");
-  } catch (const io::InputError& e) {
+  } catch (const offtrack::InputError& e) {
     const std::string w = e.what();
     CHECK(w.find("t.toml:3:7") != std::string::npos);
     CHECK(w.find("BAY, BAY_PATH, CENTRELINE, ISLAND, KERB") != std::string::npos);

@@ -5,8 +5,8 @@
 #include <string>
 #include <utility>
 
-#include "io/plausibility.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/io/plausibility.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 using offtrack::io::read_vehicle_string;
 
@@ -100,11 +100,11 @@ TEST_CASE("io.plausibility.path_shorter_than_the_vehicle") {
   // Laid out straight: the tractor's front (0.9 m ahead of the lead point) to the trailer's rear.
   const double length = 0.9 + (5.3 - 0.6) + (14.6 - 0.9);
   CHECK(offtrack::io::laid_out_length(v.vehicle) == Approx(length).epsilon(1e-14));
-  const auto d = offtrack::io::path_length_doubt(10.0, v.vehicle, offtrack::io::Units::m, "p.toml");
+  const auto d = offtrack::io::path_length_doubt(10.0, v.vehicle, offtrack::Units::m, "p.toml");
   REQUIRE(d);
   CHECK_THAT(d->text(), Catch::StartsWith("p.toml: the path is 10 m long, shorter than the "
                                           "vehicle 'v' (19.3 m)"));
-  CHECK_FALSE(offtrack::io::path_length_doubt(length, v.vehicle, offtrack::io::Units::m, "p.toml"));
+  CHECK_FALSE(offtrack::io::path_length_doubt(length, v.vehicle, offtrack::Units::m, "p.toml"));
 }
 
 TEST_CASE("io.plausibility.no_shipped_vehicle_draws_a_doubt") {

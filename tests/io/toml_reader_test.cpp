@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "io/toml_reader.hpp"
+#include "offtrack/io/toml_reader.hpp"
 
-using offtrack::io::InputError;
+using offtrack::InputError;
 using offtrack::io::parse_string;
 
 namespace {
@@ -95,7 +95,7 @@ TEST_CASE("io.toml_reader.array_element_errors_name_the_index") {
 }
 
 TEST_CASE("io.toml_reader.closest_match_threshold") {
-  using offtrack::io::closest_match;
+  using offtrack::closest_match;
   CHECK(closest_match("wheelbse", {"wheelbase", "width"}) == "wheelbase");
   CHECK(closest_match("spirl", {"straight", "arc", "spiral"}) == "spiral");
   CHECK(closest_match("Track", {"track"}) == "track");

@@ -2,10 +2,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geom/vec.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/core/vec.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
-using offtrack::io::InputError;
+using offtrack::InputError;
 using offtrack::io::read_vehicle_string;
 
 namespace {
@@ -38,7 +38,7 @@ std::string with(std::string text, const std::string& from, const std::string& t
 
 TEST_CASE("io.vehicle_file.reads_and_converts_feet_exactly") {
   const auto vf = read_vehicle_string(header + "notes = 'n'\n" + tractor + trailer, "v.toml");
-  CHECK(vf.units == offtrack::io::Units::ft);
+  CHECK(vf.units == offtrack::Units::ft);
   CHECK(vf.notes == "n");
   REQUIRE(vf.vehicle.size() == 2);
   const auto& u = vf.vehicle.units[0];

@@ -4,11 +4,11 @@
 #include <limits>
 #include <sstream>
 
-#include "io/csv_writer.hpp"
-#include "io/json_writer.hpp"
-#include "io/number.hpp"
+#include "offtrack/base/number.hpp"
+#include "offtrack/io/csv_writer.hpp"
+#include "offtrack/io/json_writer.hpp"
 
-using offtrack::io::format_number;
+using offtrack::format_number;
 
 TEST_CASE("io.writers.number_shortest_round_trip") {
   CHECK(format_number(0.1) == "0.1");

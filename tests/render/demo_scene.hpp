@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "render/scene.hpp"
+#include "offtrack/render/scene.hpp"
 
 namespace offtrack::render::test {
 

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "demo_scene.hpp"
-#include "render/dxf_backend.hpp"
-#include "render/render.hpp"
+#include "offtrack/render/dxf_backend.hpp"
+#include "offtrack/render/render.hpp"
 #include "tools.hpp"
 
 using namespace offtrack::render;
 using namespace offtrack::render::test;
-using offtrack::io::Units;
+using offtrack::Units;
 
 namespace {
 

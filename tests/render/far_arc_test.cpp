@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "render/far_arc.hpp"
-#include "render/render.hpp"
+#include "offtrack/render/far_arc.hpp"
+#include "offtrack/render/render.hpp"
 #include "tools.hpp"
 
 using namespace offtrack::render;

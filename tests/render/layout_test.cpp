@@ -7,11 +7,11 @@
 #include <string>
 #include <variant>
 
-#include "render/layout.hpp"
-#include "render/paper.hpp"
-#include "render/scale.hpp"
-#include "render/scene.hpp"
-#include "render/style.hpp"
+#include "offtrack/render/layout.hpp"
+#include "offtrack/render/paper.hpp"
+#include "offtrack/render/scale.hpp"
+#include "offtrack/render/scene.hpp"
+#include "offtrack/render/style.hpp"
 
 using namespace offtrack;
 using namespace offtrack::render;

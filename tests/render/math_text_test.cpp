@@ -7,10 +7,10 @@
 #include <variant>
 #include <vector>
 
-#include "render/layout.hpp"
-#include "render/math_text.hpp"
-#include "render/plot.hpp"
-#include "render/text_metrics.hpp"
+#include "offtrack/render/layout.hpp"
+#include "offtrack/render/math_text.hpp"
+#include "offtrack/render/plot.hpp"
+#include "offtrack/render/text_metrics.hpp"
 
 using namespace offtrack::render;
 

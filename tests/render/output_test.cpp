@@ -7,8 +7,8 @@
 #include <regex>
 
 #include "demo_scene.hpp"
-#include "io/error.hpp"
-#include "render/render.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/render/render.hpp"
 #include "tools.hpp"
 
 using namespace offtrack::render;
@@ -129,13 +129,13 @@ TEST_CASE("render.output.png_dpi_outside_range_is_an_input_error") {
   CHECK_THROWS_WITH(validate_dpi(29.9, a4, "--dpi"),
                     Contains("option '--dpi'") && Contains("[30, 1200]"));
   CHECK_THROWS_WITH(validate_dpi(1201, a4), Contains("[30, 1200]"));
-  CHECK_THROWS_AS(validate_dpi(std::nan(""), a4), offtrack::io::InputError);
+  CHECK_THROWS_AS(validate_dpi(std::nan(""), a4), offtrack::InputError);
   CHECK_NOTHROW(validate_dpi(1200, a4));
   CHECK_THROWS_WITH(validate_dpi(1200, page_of("A0", Orientation::portrait)), Contains("32767"));
   RenderOptions opt;
   opt.dpi = 10;
   CHECK_THROWS_AS(render_to_memory(Scene{}, default_style(), a4, Placement{}, Format::png, opt),
-                  offtrack::io::InputError);
+                  offtrack::InputError);
 }
 
 TEST_CASE("render.output.svg_measured_distance_equals_world_length_over_scale") {

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "io/error.hpp"
-#include "render/paper.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/render/paper.hpp"
 
 using namespace offtrack::render;
 using Catch::Matchers::Contains;
@@ -43,7 +43,7 @@ TEST_CASE("render.paper.unknown_name_lists_known_sizes") {
   try {
     parse_paper("A7", {"sheet.toml", 3, 9}, "page.paper");
     FAIL("no error");
-  } catch (const offtrack::io::InputError& e) {
+  } catch (const offtrack::InputError& e) {
     const std::string msg = e.what();
     CHECK_THAT(msg, Contains("sheet.toml:3:9"));
     CHECK_THAT(msg, Contains("page.paper"));
@@ -53,7 +53,7 @@ TEST_CASE("render.paper.unknown_name_lists_known_sizes") {
     CHECK_THAT(msg, Contains("Tabloid"));
   }
   CHECK_THROWS_WITH(parse_paper("ansi-f"), Contains("did you mean"));
-  CHECK_THROWS_AS(parse_orientation("sideways"), offtrack::io::InputError);
+  CHECK_THROWS_AS(parse_orientation("sideways"), offtrack::InputError);
 }
 
 TEST_CASE("render.paper.margins_must_leave_room") {

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <functional>
 
-#include "render/colour_map.hpp"
-#include "render/contour.hpp"
-#include "render/plot.hpp"
-#include "render/style.hpp"
+#include "offtrack/render/colour_map.hpp"
+#include "offtrack/render/contour.hpp"
+#include "offtrack/render/plot.hpp"
+#include "offtrack/render/style.hpp"
 #include "tools.hpp"
 
 using namespace offtrack::render;

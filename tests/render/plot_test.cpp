@@ -6,7 +6,7 @@
 #include <variant>
 #include <vector>
 
-#include "render/plot.hpp"
+#include "offtrack/render/plot.hpp"
 
 using namespace offtrack::render;
 

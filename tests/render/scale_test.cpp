@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "io/error.hpp"
-#include "render/scale.hpp"
+#include "offtrack/base/error.hpp"
+#include "offtrack/render/scale.hpp"
 
 using namespace offtrack::render;
 using Catch::Matchers::Contains;
@@ -37,7 +37,7 @@ TEST_CASE("render.scale.rejects_non_positive_and_garbage") {
   try {
     parse_scale("2:500", {}, "--scale");
     FAIL("no error");
-  } catch (const offtrack::io::InputError& e) {
+  } catch (const offtrack::InputError& e) {
     CHECK_THAT(std::string(e.what()), Contains("option '--scale'"));
     CHECK_THAT(e.hint(), Contains("1:500"));
   }

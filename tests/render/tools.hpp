@@ -11,11 +11,11 @@
 #include <sstream>
 #include <string>
 
-#include "compose/style_file.hpp"
-#include "io/atomic_file.hpp"
-#include "io/source_date.hpp"
-#include "render/render.hpp"
-#include "render/style.hpp"
+#include "offtrack/compose/style_file.hpp"
+#include "offtrack/io/atomic_file.hpp"
+#include "offtrack/io/source_date.hpp"
+#include "offtrack/render/render.hpp"
+#include "offtrack/render/style.hpp"
 
 namespace offtrack::render::test {
 

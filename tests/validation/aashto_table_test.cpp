@@ -17,11 +17,11 @@
 #include <optional>
 #include <string>
 
-#include "geom/design_turn.hpp"
-#include "geom/metrics.hpp"
-#include "geom/solve.hpp"
-#include "geom/swept.hpp"
-#include "io/template_file.hpp"
+#include "offtrack/geom/path/design_turn.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/swept/metrics.hpp"
+#include "offtrack/geom/swept/swept.hpp"
+#include "offtrack/io/template_file.hpp"
 
 namespace {
 

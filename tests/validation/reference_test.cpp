@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "geom/solve.hpp"
-#include "io/path_file.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/io/path_file.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 #include "validation/csv.hpp"
 
 using namespace offtrack;

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "geom/path.hpp"
-#include "io/vehicle_file.hpp"
+#include "offtrack/geom/path/path.hpp"
+#include "offtrack/io/vehicle_file.hpp"
 
 int main() {
   using namespace offtrack;

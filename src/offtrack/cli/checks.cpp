@@ -1,0 +1,67 @@
+// Pre-computation checks of the subcommands. See checks.hpp.
+#include "offtrack/cli/checks.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+
+#include "offtrack/base/error.hpp"
+#include "offtrack/geom/solve/work.hpp"
+
+namespace offtrack::cli {
+
+double require_length(double value, double to_m, io::limits::Range range, std::string_view option) {
+  const std::string problem = io::limits::length_problem(value, to_m, range);
+  if (!problem.empty()) throw InputError({}, std::string(option), problem);
+  return value * to_m;
+}
+
+double require_tolerance(double metres, io::limits::Range range, std::string_view option) {
+  if (!(metres >= range.lo && metres <= range.hi))
+    throw InputError({}, std::string(option),
+                     fmt::format("must be a tolerance of {:g} m to {:g} m (got {})", range.lo,
+                                 range.hi, metres));
+  return metres;
+}
+
+namespace {
+
+std::string what_to_change(const geom::Path& path, std::string_view option, double tolerance) {
+  std::string hint = fmt::format("the path is {:.6g} m long: shorten or split it", path.length());
+  if (!option.empty()) hint += fmt::format(", or loosen {} (now {:g} m)", option, tolerance);
+  return hint;
+}
+
+}  // namespace
+
+void check_job(const geom::Vehicle& vehicle, const geom::Path& path, double solver_tolerance_m,
+               std::string_view solver_option, double envelope_tolerance_m,
+               std::string_view envelope_option) {
+  const double solve = geom::estimate_integration_work(vehicle, path, solver_tolerance_m);
+  if (solve > geom::kMaxIntegrationWork)
+    throw InputError(
+        {}, "",
+        fmt::format("work cap: the maneuver needs about {:.3g} integration steps x units, over the "
+                    "cap of {:.3g}",
+                    solve, geom::kMaxIntegrationWork),
+        what_to_change(path, solver_option, solver_tolerance_m));
+  const double events = geom::estimate_event_work(vehicle, path);
+  if (events > geom::kMaxEventWork)
+    throw InputError(
+        {}, "",
+        fmt::format("work cap: the event scan needs {:.3g} states x units, over the cap of {:.3g}",
+                    events, geom::kMaxEventWork),
+        what_to_change(path, "", 0));
+  if (envelope_tolerance_m > 0) {
+    const double sweep = geom::estimate_sweep_work(vehicle, path, envelope_tolerance_m);
+    if (sweep > geom::kMaxSweepWork)
+      throw InputError(
+          {}, "",
+          fmt::format("work cap: the envelope needs about {:.3g} samples x units, over the cap "
+                      "of {:.3g}",
+                      sweep, geom::kMaxSweepWork),
+          what_to_change(path, envelope_option, envelope_tolerance_m));
+  }
+}
+
+}  // namespace offtrack::cli

@@ -1,0 +1,454 @@
+// Sayers 1986 figures (figures_sayers.hpp): Figs. 2-4 as labelled sketches of configurations the
+// solver computes, Fig. 11 as one plot of the four turns, Fig. 13 as offtracking vs distance.
+#include "offtrack/compose/figures_sayers.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "offtrack/compose/figure_kit.hpp"
+#include "offtrack/compose/figures.hpp"
+#include "offtrack/geom/solve/solve.hpp"
+#include "offtrack/geom/theory/steady.hpp"
+
+namespace offtrack::compose {
+
+using namespace render;  // the plot vocabulary: Plot, Figure, LabelAt, ...
+
+namespace {
+
+using namespace figure_kit;
+using geom::pi;
+
+constexpr double sayers_ft = 0.3048;  // metres per foot: the figures draw in feet
+
+Vec2 in_ft(const Vec2& m) {
+  return m / sayers_ft;
+}
+
+std::vector<Vec2> in_ft(const std::vector<Vec2>& m) {
+  std::vector<Vec2> out;
+  out.reserve(m.size());
+  for (const auto& q : m) out.push_back(in_ft(q));
+  return out;
+}
+
+// The plot options of a plan view in feet.
+PlotOptions sayers_options(double width, double height, std::string caption, std::string title,
+                           int rows) {
+  PlotOptions o = options(width, height, std::move(caption), std::move(title), rows);
+  o.x_label = "X [ft]";
+  o.y_label = "Y [ft]";
+  return o;
+}
+
+const geom::Vehicle& sayers_vehicle(const FigureInputs& in) {
+  if (!in.vehicle) bad("the Sayers figures need the Table 1 vehicle (FigureInputs::vehicle)");
+  if (in.vehicle->size() < 2) bad("the Sayers figures need a vehicle of at least two units");
+  return *in.vehicle;
+}
+
+std::string sayers_vehicle_values(const geom::Vehicle& v) {
+  return fmt::format("$L_1$ = {:.1f} ft, $λ_1$ = {:.1f} ft, $L_2$ = {:.1f} ft",
+                     v.units[0].wheelbase / sayers_ft, v.units[0].hitch / sayers_ft,
+                     v.units[1].wheelbase / sayers_ft);
+}
+
+// A dimension drawn as a thin line from a to b with end ticks, displaced by `offset` (data units,
+// to the left of a -> b), and its label at the middle; extension lines back to a and b.
+void sayers_dimension(Plot& plot, const Vec2& a, const Vec2& b, double offset,
+                      const std::string& label, LabelAt at) {
+  const Vec2 u = (b - a).normalized(), n(-u.y(), u.x());
+  const Vec2 a1 = a + offset * n, b1 = b + offset * n;
+  const double tick = 0.6;
+  plot.segment(a1, b1, "circle");
+  plot.segment(a, a1 + 0.3 * offset * n, "plot_guide");
+  plot.segment(b, b1 + 0.3 * offset * n, "plot_guide");
+  plot.segment(a1 - tick * n, a1 + tick * n, "circle");
+  plot.segment(b1 - tick * n, b1 + tick * n, "circle");
+  plot.label(0.5 * (a1 + b1), label, at);
+}
+
+// The right-angle mark at corner c between the directions to p and q (data units).
+void sayers_right_angle(Plot& plot, const Vec2& c, const Vec2& p, const Vec2& q, double size) {
+  const Vec2 u = (p - c).normalized() * size, w = (q - c).normalized() * size;
+  plot.curve({c + u, c + u + w, c + w}, "circle");
+}
+
+std::vector<Vec2> sayers_closed(const std::array<Vec2, 4>& corners) {
+  std::vector<Vec2> out;
+  for (const auto& q : corners) out.push_back(in_ft(q));
+  out.push_back(out.front());
+  return out;
+}
+
+// ---- Fig. 2: two linked bicycle models
+
+Figure sayers_fig2(const FigureParams&, const FigureInputs& in) {
+  const geom::Vehicle& v = sayers_vehicle(in);
+  // The vehicle aligned on a straight heading east (+x): the solved state at the start.
+  const double L = v.units[0].wheelbase + v.units[1].wheelbase + 10;
+  const geom::Trajectory t = geom::solve(v, geom::Path({{0, 0}, 0}, {geom::make_straight(L)}));
+  const geom::VehicleState st = t.at(0);
+  Plot plot(
+      sayers_options(85, 70,
+                     fmt::format("Fig. 2  Two linked “bicycle” models of the Sayers 1986 Table 1 "
+                                 "tractor-semitrailer: {}; the hitch $H_1$ a positive offset "
+                                 "$λ_1$ ahead of the tractor's effective rear axle $R_1$. Body "
+                                 "outlines from the vehicle file (lengths partly assumed)",
+                                 sayers_vehicle_values(v)),
+                     "Sayers 1986 Fig. 2", 2));
+  Box box;
+  for (std::size_t j = 0; j < v.size(); ++j)
+    for (const auto& q : geom::body_corners(v, st, j)) box.extend(in_ft(q));
+  const double w = box.height();
+  plot.view(box.min.x() - 3, box.max.x() + 3, box.min.y() - 2.9 * w, box.max.y() + 0.4 * w);
+  for (std::size_t j = 0; j < v.size(); ++j)
+    plot.curve(sayers_closed(geom::body_corners(v, st, j)), bar_role,
+               j == 0 ? "body outlines" : "");
+  const Vec2 F1 = in_ft(st.front[0]), R1 = in_ft(st.rear[0]), H1 = in_ft(st.front[1]),
+             R2 = in_ft(st.rear[1]);
+  plot.curve({F1, R1}, centrode_role, "bicycle models");
+  plot.curve({H1, R2}, centrode_role);
+  // The equivalent axles across the track (the model's single wheel sits at their centre).
+  for (std::size_t j = 0; j < v.size(); ++j) {
+    const double half = 0.5 * v.units[j].track;
+    const double xs[2] = {v.units[j].wheelbase, 0.0};
+    for (int k = j == 0 ? 0 : 1; k < 2; ++k)
+      plot.segment(in_ft(geom::unit_point(st, j, xs[k], half)),
+                   in_ft(geom::unit_point(st, j, xs[k], -half)), moving_role);
+  }
+  // Dimension lines below the vehicle (offsets to the right of the rear -> front direction).
+  sayers_dimension(plot, R1, F1, -(R1.y() - box.min.y() + 0.6 * w), "$L_1$", LabelAt::s);
+  sayers_dimension(plot, R1, H1, -(R1.y() - box.min.y() + 1.4 * w), "$λ_1$", LabelAt::s);
+  sayers_dimension(plot, R2, H1, -(R2.y() - box.min.y() + 2.2 * w), "$L_2$", LabelAt::s);
+  plot.point(F1, "$F_1$", LabelAt::n);
+  plot.point(R1, "$R_1$", LabelAt::nw);
+  plot.point(H1, "$H_1$", LabelAt::ne);
+  plot.point(R2, "$R_2$", LabelAt::n);
+  return plot.finish();
+}
+
+// ---- Figs. 3-4: steady turning by repeated Pythagoras
+
+int sayers_laps(const FigureParams& p) {
+  need_count(p, "laps", 2, 40);
+  return static_cast<int>(get(p, "laps"));
+}
+
+Figure sayers_fig3(const FigureParams& p, const FigureInputs& in) {
+  const geom::Vehicle& full = sayers_vehicle(in);
+  const geom::Vehicle v{full.name + " (tractor alone)", full.source, {full.units[0]}};
+  const double R = get(p, "R") * sayers_ft;
+  if (!(R > 1.05 * v.units[0].wheelbase && R <= 200 * sayers_ft))
+    bad("R must exceed 1.05 L_1 and be at most 200 ft");
+  const geom::VehicleState st = sayers_steady_configuration(v, R, sayers_laps(p));
+  const geom::SteadyState eq = geom::steady_state(v, R);
+  const Vec2 O(0, 0), F = in_ft(st.front[0]), B = in_ft(st.rear[0]);
+  Plot plot(sayers_options(
+      85, 100,
+      fmt::format("Fig. 3  Eq. (1), $R_1^2 = R_{{\\mathrm{{in}}}}^2 - L_1^2$: the tractor of "
+                  "Table 1 ($L_1$ = {:.1f} ft) with its front axle on a circle "
+                  "$R_{{\\mathrm{{in}}}}$ = {:g} ft, settled after {} laps; the body is tangent "
+                  "to the rear axle's circle. Solver $|OR_1|$ = {:.3f} ft, eq. (1) "
+                  "{:.3f} ft",
+                  v.units[0].wheelbase / sayers_ft, R / sayers_ft, sayers_laps(p), B.norm(),
+                  eq.axle_radii[0] / sayers_ft),
+      "Sayers 1986 Fig. 3", 2));
+  Box box;
+  box.extend(O);
+  for (const auto& q : geom::body_corners(v, st, 0)) box.extend(in_ft(q));
+  const double pad = 0.08 * R / sayers_ft;
+  plot.view(box.min.x() - pad, box.max.x() + pad, box.min.y() - pad, box.max.y() + pad);
+  plot.circle(O, F.norm(), path_role, "path of the front axle");
+  plot.circle(O, B.norm(), tractrix_role, "path of the rear axle");
+  plot.curve(sayers_closed(geom::body_corners(v, st, 0)), bar_role, "tractor body");
+  plot.segment(O, F, circle_role);
+  plot.segment(O, B, circle_role);
+  plot.segment(B, F, centrode_role);
+  sayers_right_angle(plot, B, F, O, 0.05 * R / sayers_ft);
+  plot.label(0.5 * F, "$R_{\\mathrm{in}}$", LabelAt::nw);
+  plot.label(0.5 * B, "$R_1$", LabelAt::se);
+  plot.label(0.5 * (B + F), "$L_1$", LabelAt::e);
+  plot.point(O, "$O$", LabelAt::sw);
+  plot.point(F, "$F_1$", LabelAt::ne);
+  plot.point(B, "$R_1$", LabelAt::se);
+  return plot.finish();
+}
+
+Figure sayers_fig4(const FigureParams& p, const FigureInputs& in) {
+  const geom::Vehicle& v0 = sayers_vehicle(in);
+  const geom::Vehicle v{v0.name, v0.source, {v0.units[0], v0.units[1]}};
+  const double R = get(p, "R") * sayers_ft;
+  if (!(R <= 300 * sayers_ft)) bad("R must be at most 300 ft");
+  const geom::SteadyState eq = geom::steady_state(v, R);
+  if (!eq.feasible)
+    bad(fmt::format("eq. (3) has no solution at R = {} ft (the trailer is forced backward): {}",
+                    get(p, "R"), eq.reason));
+  const geom::VehicleState st = sayers_steady_configuration(v, R, sayers_laps(p));
+  const Vec2 O(0, 0), F = in_ft(st.front[0]), R1 = in_ft(st.rear[0]), H = in_ft(st.front[1]),
+                      R2 = in_ft(st.rear[1]);
+  Plot plot(sayers_options(
+      85, 112,
+      fmt::format("Fig. 4  Eqs. (1)–(3) for the Table 1 tractor-semitrailer ({}) "
+                  "with its front axle on $R_{{\\mathrm{{in}}}}$ = {:g} ft, settled after {} "
+                  "laps: $R_h^2 = R_1^2 + λ_1^2$, $R_2^2 = R_h^2 - L_2^2$. Solver "
+                  "$R_1$, $R_h$, $R_2$ = {:.3f}, {:.3f}, {:.3f} ft; eqs. (1)–(3) "
+                  "{:.3f}, {:.3f}, {:.3f} ft",
+                  sayers_vehicle_values(v), R / sayers_ft, sayers_laps(p), R1.norm(), H.norm(),
+                  R2.norm(), eq.axle_radii[0] / sayers_ft, eq.hitch_radii[0] / sayers_ft,
+                  eq.axle_radii[1] / sayers_ft),
+      "Sayers 1986 Fig. 4", 3));
+  Box box;
+  box.extend(O);
+  for (std::size_t j = 0; j < v.size(); ++j)
+    for (const auto& q : geom::body_corners(v, st, j)) box.extend(in_ft(q));
+  const double pad = 0.06 * R / sayers_ft;
+  plot.view(box.min.x() - pad, box.max.x() + pad, box.min.y() - pad, box.max.y() + pad);
+  plot.circle(O, F.norm(), path_role, "path of the front axle");
+  plot.circle(O, R1.norm(), tractrix_role, "paths of the rear axles");
+  plot.circle(O, R2.norm(), tractrix_role);
+  plot.circle(O, H.norm(), "plot_guide", "path of the hitch");
+  for (std::size_t j = 0; j < v.size(); ++j)
+    plot.curve(sayers_closed(geom::body_corners(v, st, j)), bar_role, j == 0 ? "bodies" : "");
+  for (const Vec2& q : {F, R1, H, R2}) plot.segment(O, q, circle_role);
+  plot.segment(R1, F, centrode_role);
+  plot.segment(R2, H, centrode_role);
+  const double mark = 0.04 * R / sayers_ft;
+  sayers_right_angle(plot, R1, F, O, mark);
+  sayers_right_angle(plot, R2, H, O, mark);
+  plot.label(0.55 * F, "$R_{\\mathrm{in}}$", LabelAt::nw);
+  plot.label(0.45 * R1, "$R_1$", LabelAt::s);
+  plot.label(0.7 * H, "$R_h$", LabelAt::n);
+  plot.label(0.5 * R2, "$R_2$", LabelAt::se);
+  plot.label(0.5 * (R1 + F), "$L_1$", LabelAt::e);
+  plot.label(0.5 * (R1 + H), "$λ_1$", LabelAt::w);
+  plot.label(0.5 * (R2 + H), "$L_2$", LabelAt::ne);
+  plot.point(O, "$O$", LabelAt::sw);
+  plot.point(F, "$F_1$", LabelAt::ne);
+  plot.point(R1, "$R_1$", LabelAt::e);
+  plot.point(H, "$H_1$", LabelAt::nw);
+  plot.point(R2, "$R_2$", LabelAt::s);
+  return plot.finish();
+}
+
+// ---- Fig. 11: the four turns
+
+void sayers_check_turn(const FigureParams& p) {
+  need_positive(p, "R");
+  if (!(get(p, "R") >= 20 && get(p, "R") <= 300)) bad("R must be in [20, 300] ft");
+  if (!(get(p, "exit") >= 0 && get(p, "exit") <= 300)) bad("exit must be in [0, 300] ft");
+}
+
+Figure sayers_fig11(const FigureParams& p, const FigureInputs& in) {
+  const geom::Vehicle& v = sayers_vehicle(in);
+  sayers_check_turn(p);
+  const double R = get(p, "R") * sayers_ft, exit = get(p, "exit") * sayers_ft;
+  const double approach = 60 * sayers_ft;
+  Plot plot(sayers_options(
+      85, 118,
+      fmt::format("Fig. 11  Sayers 1986 Table 1 tractor-semitrailer ({}) in a "
+                  "{:g}-ft-radius right turn of 90°, 180°, 270° and 360° after a "
+                  "60-ft approach, each followed by a {:g}-ft exit straight (added "
+                  "here to tell the four turns apart): traces of the left front "
+                  "corner of the tractor ($P_x$ = {:.1f} ft, $P_y$ = {:.1f} ft to "
+                  "the left) and of the midpoint of the semitrailer's right wheels "
+                  "($P_x$ = 0, $P_y$ = {:.2f} ft to the right), the input path and "
+                  "the path 4 ft to its left; adaptive solver, tolerance 10⁻⁸ m",
+                  sayers_vehicle_values(v), get(p, "R"), get(p, "exit"),
+                  v.units[0].body_front_x() / sayers_ft, 0.5 * v.units[0].width / sayers_ft,
+                  0.5 * v.units.back().track / sayers_ft),
+      "Sayers 1986 Fig. 11", 2));
+  const Vec2 centre = in_ft(Vec2(R, 0));
+  const double turns[] = {90, 180, 270, 360};
+  std::vector<SayersTurnTraces> traces;
+  Box box;
+  for (double turn : turns) {
+    traces.push_back(sayers_turn_traces(v, approach, R, geom::rad(turn), exit, 1200));
+    for (const auto* line :
+         {&traces.back().front_corner, &traces.back().rear_wheels, &traces.back().lead})
+      for (const auto& q : *line) box.extend(in_ft(q));
+  }
+  plot.view(box.min.x() - 6, box.max.x() + 14, box.min.y() - 4, box.max.y() + 6);
+  for (std::size_t k = 0; k < traces.size(); ++k) {
+    const auto& t = traces[k];
+    const bool first = k == 0;
+    plot.curve(in_ft(t.lead), path_role, first ? "input path" : "");
+    plot.curve(in_ft(t.left_path), "plot_guide", first ? "4 ft left of it" : "");
+    plot.curve(in_ft(t.front_corner), centrode_role, first ? "left front corner" : "");
+    plot.curve(in_ft(t.rear_wheels), tractrix_role, first ? "semitrailer's right wheels" : "");
+    plot.label(in_ft(t.front_corner.back()), fmt::format("{:g}°", turns[k]), LabelAt::e);
+  }
+  plot.point(centre, "turn centre", LabelAt::se);
+  return plot.finish();
+}
+
+// ---- Fig. 13: the continued turn
+
+Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
+  const geom::Vehicle& v = sayers_vehicle(in);
+  need_positive(p, "R");
+  if (!(get(p, "R") >= 20 && get(p, "R") <= 300)) bad("R must be in [20, 300] ft");
+  const double turn_deg = get(p, "turn");
+  if (!(turn_deg >= 90 && turn_deg <= 1800)) bad("turn must be in [90, 1800] degrees");
+  const double R = get(p, "R") * sayers_ft;
+  const auto o = sayers_offtracking(v, 60 * sayers_ft, R, geom::rad(turn_deg), 2400);
+  std::string interval = "no interval in which a unit is pushed backwards";
+  if (!o.pushed.empty())
+    interval = fmt::format(
+        "the semitrailer is pushed backwards from {:.1f} ft to {:.1f} ft "
+        "({:.0f}° to {:.0f}° of turn)",
+        o.pushed[0].s_begin / sayers_ft, o.pushed[0].s_end / sayers_ft,
+        geom::deg(o.pushed[0].s_begin / R), geom::deg(o.pushed[0].s_end / R));
+  PlotOptions opt = sayers_options(
+      85, 92,
+      fmt::format("Fig. 13  Radial offtracking $R - |OR_2|$ of the semitrailer "
+                  "axle about the turn centre $O$ (+ inboard; negative at first, while "
+                  "the axle is still back on the approach), Table 1 tractor-semitrailer "
+                  "({}), in "
+                  "a {:g}-ft-radius right turn continued for {:g}° after a 60-ft "
+                  "approach: {} "
+                  "(geometric events of the solver)",
+                  sayers_vehicle_values(v), get(p, "R"), turn_deg, interval),
+      "Sayers 1986 Fig. 13", 1);
+  opt.equal_aspect = false;
+  opt.x_label = "front-axle travel from the start of the turn [ft]";
+  opt.y_label = "radial offtracking [ft]";
+  Plot plot(opt);
+  double lo = 0, hi = 0;
+  for (double y : o.offtracking) {
+    lo = std::min(lo, y / sayers_ft);
+    hi = std::max(hi, y / sayers_ft);
+  }
+  const double x1 = o.distance.back() / sayers_ft, span = hi - lo;
+  plot.view(0, x1, lo - 0.08 * span, hi + 0.4 * span);
+  std::vector<Vec2> pulled, pushed;
+  auto inside = [&](double d) {
+    for (const auto& e : o.pushed)
+      if (d >= e.s_begin && d <= e.s_end) return true;
+    return false;
+  };
+  for (std::size_t i = 0; i < o.distance.size(); ++i) {
+    const Vec2 q(o.distance[i] / sayers_ft, o.offtracking[i] / sayers_ft);
+    const bool in_it = inside(o.distance[i]);
+    pulled.push_back(in_it ? Vec2(NAN, NAN) : q);
+    pushed.push_back(in_it ? q : Vec2(NAN, NAN));
+  }
+  plot.curve(pulled, centrode_role, "semitrailer pulled");
+  plot.curve(pushed, "plot_curve_4", "pushed backwards");
+  for (const auto& e : o.pushed) {
+    const double a = e.s_begin / sayers_ft, b = e.s_end / sayers_ft, y = hi + 0.12 * span;
+    plot.segment({a, lo - span}, {a, hi + 0.16 * span}, "plot_guide");
+    plot.segment({b, lo - span}, {b, hi + 0.16 * span}, "plot_guide");
+    plot.segment({a, y}, {b, y}, "circle");
+    plot.label({0.5 * (a + b), y}, "pushed backwards", LabelAt::n);
+  }
+  // Each completed lap: a tick up from the bottom of the box, lettered.
+  for (double lap = 360; lap < turn_deg; lap += 360) {
+    const double x = geom::rad(lap) * R / sayers_ft, y0 = lo - 0.08 * span;
+    plot.segment({x, y0}, {x, y0 + 0.06 * span}, "axes");
+    plot.label({x, y0 + 0.06 * span}, fmt::format("{:g}°", lap), LabelAt::n);
+  }
+  return plot.finish();
+}
+
+}  // namespace
+
+geom::Path sayers_turn_path(double approach, double radius, double turn, double exit) {
+  std::vector<geom::Segment> segs;
+  if (approach > 0) segs.push_back(geom::make_straight(approach));
+  segs.push_back(geom::make_arc(radius, turn, false));
+  if (exit > 0) segs.push_back(geom::make_straight(exit));
+  return geom::Path({{0, -approach}, pi / 2}, segs);
+}
+
+SayersTurnTraces sayers_turn_traces(const geom::Vehicle& vehicle, double approach, double radius,
+                                    double turn, double exit, int samples) {
+  const geom::Trajectory t = geom::solve(vehicle, sayers_turn_path(approach, radius, turn, exit));
+  SayersTurnTraces out;
+  out.turn = turn;
+  const std::size_t last = vehicle.size() - 1;
+  const double left = 4 * sayers_ft;
+  geom::VehicleState st;
+  for (int i = 0; i <= samples; ++i) {
+    const double s = t.length() * i / samples;
+    t.at(s, st);
+    out.s.push_back(s);
+    out.lead.push_back(st.lead.position);
+    const double h = st.lead.heading;
+    out.left_path.push_back(st.lead.position + left * Vec2(-std::sin(h), std::cos(h)));
+    out.front_corner.push_back(geom::body_corners(vehicle, st, 0)[0]);
+    out.rear_wheels.push_back(geom::unit_point(st, last, 0, -0.5 * vehicle.units[last].track));
+  }
+  return out;
+}
+
+SayersOfftracking sayers_offtracking(const geom::Vehicle& vehicle, double approach, double radius,
+                                     double turn, int samples) {
+  const geom::Trajectory t = geom::solve(vehicle, sayers_turn_path(approach, radius, turn, 0));
+  SayersOfftracking out;
+  const Vec2 centre(radius, 0);
+  const std::size_t last = vehicle.size() - 1;
+  geom::VehicleState st;
+  for (int i = 0; i <= samples; ++i) {
+    const double d = radius * turn * i / samples;
+    t.at(approach + d, st);
+    out.distance.push_back(d);
+    out.offtracking.push_back(radius - (st.rear[last] - centre).norm());
+  }
+  for (geom::Event e : t.events)
+    if (e.kind == geom::EventKind::pushed_backwards) {
+      e.s_begin -= approach;
+      e.s_end -= approach;
+      out.pushed.push_back(e);
+    }
+  return out;
+}
+
+geom::VehicleState sayers_steady_configuration(const geom::Vehicle& vehicle, double radius,
+                                               int laps) {
+  geom::SolveOptions o;
+  o.tolerance = 1e-10;
+  const geom::Path p({{radius, 0}, pi / 2}, {geom::make_arc(radius, 2 * pi * laps, true)});
+  const geom::Trajectory t = geom::solve(vehicle, p, o);
+  return t.at(t.length());
+}
+
+std::vector<FigureDef> sayers_figures() {
+  std::vector<FigureDef> v;
+  v.push_back({"sayers-2",
+               "Sketch: two linked bicycle models of the Table 1 vehicle (L1, l1, L2)",
+               {},
+               "sayers-table1",
+               sayers_fig2});
+  v.push_back({"sayers-3",
+               "Sketch: eq. (1), the tractor of Table 1 in a steady turn (Pythagoras)",
+               {{"R", 41, "radius of the front axle's circle, ft"},
+                {"laps", 6, "laps driven before the configuration is drawn"}},
+               "sayers-table1",
+               sayers_fig3});
+  v.push_back({"sayers-4",
+               "Sketch: eqs. (1)–(3), the Table 1 vehicle in a steady turn",
+               {{"R", 60, "radius of the front axle's circle, ft (eq. 3 needs > 43.6)"},
+                {"laps", 12, "laps driven before the configuration is drawn"}},
+               "sayers-table1",
+               sayers_fig4});
+  v.push_back({"sayers-11",
+               "Table 1 vehicle, 41-ft right turns of 90-360 degrees overlaid",
+               {{"R", 41, "radius of the front-axle centre's arc, ft"},
+                {"exit", 40, "exit straight after each turn, ft"}},
+               "sayers-table1",
+               sayers_fig11});
+  v.push_back({"sayers-13",
+               "Table 1 vehicle, offtracking in a 1080-degree turn (pushed back)",
+               {{"R", 41, "radius of the front-axle centre's arc, ft"},
+                {"turn", 1080, "angle turned, degrees"}},
+               "sayers-table1",
+               sayers_fig13});
+  return v;
+}
+
+}  // namespace offtrack::compose

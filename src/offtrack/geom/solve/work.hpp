@@ -1,0 +1,50 @@
+// Work caps: how much a job may compute, estimated from the geometry before computing and
+// enforced while computing, so that no input (however valid it looks) can exhaust the machine.
+//
+// Two budgets bound memory and time of every engine job:
+//  - integration: Dormand–Prince steps x units of the adaptive solver (each step stores 7 headings
+//    per unit, ~64 + 56 x units bytes), at most kMaxIntegrationWork;
+//  - sweep: envelope samples x units (each sample and unit makes ~5 small polygons for the Clipper
+//    union), at most kMaxSweepWork;
+//  - events: the event scan's grid states x units (a state every min(0.1 m, L / 50)), at most
+//    kMaxEventWork.
+// estimate_*() predict the work from the path and vehicle (an upper estimate, tested against the
+// actual counts in tests/geom/work_test.cpp); callers refuse a job whose estimate exceeds a cap
+// before starting it. The solver and the sweep also count as they go and throw WorkLimitError the
+// moment a cap is reached, so an estimate that is too low still cannot run away.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "offtrack/geom/path/path.hpp"
+#include "offtrack/geom/vehicle/vehicle.hpp"
+
+namespace offtrack::geom {
+
+/// Largest adaptive-solver work: integration steps x units.
+inline constexpr double kMaxIntegrationWork = 2e6;
+/// Largest envelope work: envelope samples x units.
+inline constexpr double kMaxSweepWork = 1e6;
+/// Largest event-scan work: grid states x units (events.cpp keeps one state per grid step).
+inline constexpr double kMaxEventWork = 2e6;
+
+/// A job that needs more work than a cap allows. Derives from std::invalid_argument: it is bad
+/// input (exit code 2), and the message names the cap, the estimate and what to change.
+class WorkLimitError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Predicted integration steps x units of Method::adaptive at `tolerance` (metres).
+double estimate_integration_work(const Vehicle& vehicle, const Path& path, double tolerance);
+/// Grid states x units of detect_events() (exact, not an estimate).
+double estimate_event_work(const Vehicle& vehicle, const Path& path);
+/// Predicted envelope samples x units of sweep() at `tolerance` (metres).
+double estimate_sweep_work(const Vehicle& vehicle, const Path& path, double tolerance);
+
+/// Throws WorkLimitError when `estimate` exceeds `cap`; `what` names the work ("integration
+/// steps x units"), `hint` says how to change the input.
+void check_work(double estimate, double cap, const std::string& what, const std::string& hint);
+
+}  // namespace offtrack::geom

@@ -1,0 +1,84 @@
+// Reading a path file (TOML; keys documented in templates/README.md): the lead point's path.
+//
+//   units = "m" | "ft"                       required: the unit of every length in the file
+//   start = { x, y, heading_deg }            required; x east, y north (file units); heading in
+//                                            degrees CCW from +x (east), any finite value
+//   start.unit_headings_deg = [...]          optional: initial heading of every unit (degrees,
+//                                            finite), one per unit; default: all along heading_deg
+//   [[segment]]                              one per segment, in driving order; at least one
+//     straight = LENGTH                      LENGTH > 0
+//     arc = { radius, angle_deg, turn }      radius > 0; 0 < angle_deg <= 3600 (ten turns);
+//                                            turn = "left" | "right" (side of the centre)
+//     spiral = { length, radius_from,        length > 0; radii > 0 or inf (a straight end), not
+//                radius_to, turn }           equal (equal radii: use an arc), not both inf
+//     reverse = true | false                 optional (default false): driven backwards; `turn`
+//                                            still names the side of the vehicle, as the driver
+//                                            sees it
+//   Exactly one of straight / arc / spiral per segment.
+//
+// Lengths are converted to metres (1 ft = 0.3048 m exactly), angles to radians. Every error is an
+// InputError naming file, line, column and key.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "offtrack/base/error.hpp"
+#include "offtrack/base/units.hpp"
+#include "offtrack/geom/path/path.hpp"
+#include "offtrack/geom/vehicle/vehicle.hpp"
+
+namespace offtrack::io {
+
+/// Largest |angle_deg| of one arc segment (ten full turns).
+inline constexpr double max_arc_angle_deg = 3600.0;
+
+/// `[[segment]] follow = { file, layer[, units] }` or `{ points = [[x, y], ...], bulges = [...] }`:
+/// the path follows a drawn polyline (geom/path/plan_path.hpp); resolved against the vehicle by
+/// io::resolve (io/follow_path.hpp). Path-level keys that go with it:
+///   guide = "lead" | "rear"        default "lead": the path of the lead point, or of the last
+///                                  unit's rear axle (geom/path/rear_guide.hpp; also for straight /
+///                                  arc / spiral paths)
+///   corners = "error" | "fillet"   default "error": what to do at kinks and too-tight arcs
+///   speed_kmh > 0                  optional: steering transitions at the vehicle's steer rate
+struct FollowSpec {
+  std::string file;  ///< plan file (resolved relative to the path file), or ""
+  std::string layer;
+  std::optional<std::string> units;  ///< plan units override
+  std::vector<geom::Vec2> points;    ///< inline points, metres
+  std::vector<double> bulges;
+  bool reverse = false;
+  bool has_start = false;
+  Location where;   ///< the `follow` key
+  std::string key;  ///< "segment[1].follow"
+};
+
+struct PathFile {
+  std::optional<FollowSpec> follow;
+  std::string guide = "lead";
+  Location guide_where;
+  bool fillet = false;  ///< corners = "fillet"
+  Location corners_where;
+  std::optional<double> speed;  ///< m/s
+  Location speed_where;
+  geom::Vec2 origin{0.0, 0.0};     ///< metres: plan coordinates of the path's local (0, 0)
+  std::vector<std::string> notes;  ///< changes made to the drawn path (fillets, transitions)
+
+  geom::Path path;                    ///< SI
+  Units units = Units::m;             ///< the file's length unit
+  std::vector<double> unit_headings;  ///< radians CCW; empty when the file gives none
+  Location unit_headings_where;       ///< where `start.unit_headings_deg` is (for later checks)
+};
+
+/// Reads and validates the path file at `path`. Throws InputError.
+PathFile read_path(const std::string& path);
+/// The same for TOML text in memory; `name` stands for the file in messages.
+PathFile read_path_string(std::string_view text, const std::string& name);
+
+/// Throws InputError (located at `start.unit_headings_deg`) unless the path's initial unit
+/// headings are absent or number exactly vehicle.size().
+void check_against(const PathFile& path, const geom::Vehicle& vehicle);
+
+}  // namespace offtrack::io

@@ -1,0 +1,999 @@
+// The dxflib adapter. Everything dxflib-shaped stays in this file; see dxf_backend.hpp for what the
+// drawing contains and in which units.
+//
+// dxflib writes through a DL_WriterA (an std::ofstream). We subclass it to write into a string
+// instead, with our own locale-independent number formatting, and open no file at all. dxflib's
+// fixed handles (tables 0x1-0xA, layer "0" 0x10, linetypes 0x14-0x16, blocks 0x1B-0x26, objects
+// 0xC-0x1A) stay below 0x30, where its running handle counter starts; $HANDSEED is patched to
+// the counter's final value at the end.
+#include "offtrack/render/dxf_backend.hpp"
+
+#include "offtrack/render/far_arc.hpp"
+
+#include <dxflib/dl_dxf.h>
+#include <dxflib/dl_writer_ascii.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "offtrack/base/units.hpp"
+
+namespace offtrack::render::detail {
+
+namespace {
+
+// DejaVu Sans (the font of the other formats): cap height 1493 and descent 483 of 2048 units/em.
+constexpr double cap_per_em = 1493.0 / 2048.0;
+constexpr double descent_per_em = 483.0 / 2048.0;
+constexpr std::string_view handseed_placeholder = "@HANDSEED@";
+
+// ---- the byte sink ----------------------------------------------------------------------------
+
+/// The shortest round-trip decimal, always with a '.' or an exponent; no "-0".
+std::string real(double v) {
+  if (v == 0) return "0.0";
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+/// Whether group code `gc` holds a floating-point value (DXF reference, "group code ranges").
+bool real_code(int gc) {
+  return (gc >= 10 && gc <= 59) || (gc >= 110 && gc <= 149) || (gc >= 210 && gc <= 239) ||
+         (gc >= 460 && gc <= 469) || (gc >= 1010 && gc <= 1059);
+}
+
+/// dxflib's ASCII writer, writing into a string. Every output primitive is overridden, so the
+/// base class's file stream (constructed on an empty name: opens nothing) is never used.
+class StringWriter final : public DL_WriterA {
+ public:
+  StringWriter() : DL_WriterA("", DL_VERSION_2000) {}
+
+  void dxfReal(int gc, double value) const override { put(gc, real(value)); }
+  void dxfInt(int gc, int value) const override {
+    // dxflib passes a few doubles through dxfInt (e.g. hatch XDATA 1030): keep reals real.
+    put(gc, real_code(gc) ? real(value) : fmt::format("{}", value));
+  }
+  void dxfHex(int gc, int value) const override { put(gc, fmt::format("{:X}", value)); }
+  void dxfString(int gc, const char* value) const override { put(gc, value); }
+  void dxfString(int gc, const std::string& value) const override { put(gc, value); }
+
+  std::string& bytes() { return bytes_; }
+
+ private:
+  void put(int gc, std::string_view value) const {
+    fmt::format_to(std::back_inserter(bytes_), "{:>3}\n{}\n", gc, value);
+  }
+  mutable std::string bytes_;
+};
+
+// ---- colours, names, text ---------------------------------------------------------------------
+
+std::array<std::uint8_t, 3> aci_rgb(int i) {
+  static constexpr std::array<std::array<std::uint8_t, 3>, 10> low = {{{0, 0, 0},
+                                                                       {255, 0, 0},
+                                                                       {255, 255, 0},
+                                                                       {0, 255, 0},
+                                                                       {0, 255, 255},
+                                                                       {0, 0, 255},
+                                                                       {255, 0, 255},
+                                                                       {255, 255, 255},
+                                                                       {128, 128, 128},
+                                                                       {192, 192, 192}}};
+  static constexpr std::array<std::uint8_t, 6> greys = {51, 80, 105, 130, 190, 255};
+  if (i < 10) return low[static_cast<std::size_t>(i)];
+  if (i >= 250) {
+    const std::uint8_t g = greys[static_cast<std::size_t>(i - 250)];
+    return {g, g, g};
+  }
+  // 10-249: 24 hues 15 degrees apart; per hue five values (255, 165, 127, 76, 38), each at full
+  // saturation (even index) and half way to white (odd index).
+  const int hue = i / 10 - 1, shade = i % 10;
+  const double h = hue * 15.0;
+  const int sector = static_cast<int>(h / 60.0);
+  const double ramp_up = std::floor(255.0 * (h - 60.0 * sector) / 60.0);
+  const double ramp_down = 255.0 - ramp_up - (ramp_up > 0 ? 1 : 0);
+  std::array<double, 3> c{};
+  switch (sector) {
+    case 0:
+      c = {255, ramp_up, 0};
+      break;
+    case 1:
+      c = {ramp_down, 255, 0};
+      break;
+    case 2:
+      c = {0, 255, ramp_up};
+      break;
+    case 3:
+      c = {0, ramp_down, 255};
+      break;
+    case 4:
+      c = {ramp_up, 0, 255};
+      break;
+    default:
+      c = {255, 0, ramp_down};
+      break;
+  }
+  static constexpr std::array<double, 5> values = {255, 165, 127, 76, 38};
+  const double v = values[static_cast<std::size_t>(shade / 2)];
+  std::array<std::uint8_t, 3> out{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    double x = c[k];
+    if (shade % 2 == 1) x = std::floor(x + (255.0 - x) / 2);
+    out[k] = static_cast<std::uint8_t>(std::lround(x * v / 255.0));
+  }
+  return out;
+}
+
+/// Group 420 true colour (0x00RRGGBB), or -1 where ACI 7 says it better (black and white).
+int true_colour(const Rgba& c) {
+  if (nearest_aci(c) == 7) return -1;
+  return (c.r << 16) | (c.g << 8) | c.b;
+}
+
+/// UTF-8 -> DXF R2000 text: printable ASCII as is; the degree, plus-minus and diameter signs as
+/// the control codes %%d, %%p, %%c; anything else as \U+XXXX; "%%" (a control code prefix) is
+/// written so that it reads back literally.
+std::string dxf_text(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    char32_t cp = 0;
+    std::size_t len = 1;
+    if (b < 0x80) {
+      cp = b;
+    } else if ((b & 0xE0) == 0xC0) {
+      cp = b & 0x1F, len = 2;
+    } else if ((b & 0xF0) == 0xE0) {
+      cp = b & 0x0F, len = 3;
+    } else if ((b & 0xF8) == 0xF0) {
+      cp = b & 0x07, len = 4;
+    } else {
+      cp = U'?';
+    }
+    if (len > 1) {
+      if (i + len > s.size()) {
+        cp = U'?', len = 1;
+      } else {
+        for (std::size_t k = 1; k < len; ++k) {
+          const auto c = static_cast<unsigned char>(s[i + k]);
+          if ((c & 0xC0) != 0x80) {
+            cp = U'?', len = 1;
+            break;
+          }
+          cp = (cp << 6) | (c & 0x3F);
+        }
+      }
+    }
+    i += len;
+    if (cp == U'%' && i < s.size() && s[i] == '%') {
+      out += "%%%";
+    } else if (cp == U'\t') {
+      out += ' ';
+    } else if (cp >= 0x20 && cp < 0x7F) {
+      out += static_cast<char>(cp);
+    } else if (cp == 0xB0) {
+      out += "%%d";  // the degree sign: CAD's control code (every reader shows "°"; ezdxf,
+                     // LibreCAD and some viewers leave "\\U+00B0" undecoded in a TEXT)
+    } else if (cp == 0xB1) {
+      out += "%%p";  // plus-minus
+    } else if (cp == 0x2300) {
+      out += "%%c";  // diameter
+    } else if (cp >= 0x7F) {
+      out += fmt::format("\\U+{:04X}", static_cast<std::uint32_t>(cp));
+    }  // other control characters are dropped
+  }
+  return out;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return s;
+}
+
+/// Unique names, compared case-insensitively like DXF symbol tables.
+class NameSet {
+ public:
+  NameSet() : used_{"0", "DEFPOINTS"} {}
+  std::string claim(const std::string& base) {
+    std::string name = base;
+    for (int n = 2; std::find(used_.begin(), used_.end(), upper(name)) != used_.end(); ++n)
+      name = fmt::format("{}_{}", base, n);
+    used_.push_back(upper(name));
+    return name;
+  }
+
+ private:
+  std::vector<std::string> used_;
+};
+
+const char* style_name(FontFace f) {
+  switch (f) {
+    case FontFace::bold:
+      return "OFFTRACK_BOLD";
+    case FontFace::mono:
+      return "OFFTRACK_MONO";
+    case FontFace::regular:
+    case FontFace::serif:
+    case FontFace::serif_italic:
+      break;
+  }
+  return "OFFTRACK";
+}
+
+std::string linetype_name(const std::string& role) {
+  return "OT_" + dxf_name(role);
+}
+
+/// The role's dash pattern in drawing units (DXF: dash > 0, gap < 0, dot 0); empty = solid.
+std::vector<double> dash_pattern(const RoleStyle& s, double per_mm) {
+  std::vector<double> dash = s.dash_mm;
+  if (dash.size() % 2 == 1) dash.insert(dash.end(), s.dash_mm.begin(), s.dash_mm.end());
+  std::vector<double> out;
+  bool join = false;  // a zero gap joins the dashes either side of it
+  for (std::size_t i = 0; i < dash.size(); ++i) {
+    const double l = dash[i] * per_mm;
+    if (i % 2 == 1) {  // gap
+      if (l > 0)
+        out.push_back(-l);
+      else
+        join = true;
+    } else if (join && !out.empty() && out.back() >= 0) {
+      out.back() += l;
+      join = false;
+    } else {
+      out.push_back(l);
+      join = false;
+    }
+  }
+  if (std::none_of(out.begin(), out.end(), [](double x) { return x < 0; })) return {};
+  return out;
+}
+
+// ---- geometry ---------------------------------------------------------------------------------
+
+using Segment = std::pair<Vec2, Vec2>;
+
+/// The parts inside `rings` (combined by `rule`) of the lines at `angle` (radians), `spacing`
+/// apart and phased to the origin. All in paper mm.
+std::vector<Segment> hatch_segments(const std::vector<Ring>& rings, FillRule rule, double angle,
+                                    double spacing) {
+  const Vec2 d = geom::unit(angle), n = geom::left_normal(angle);
+  double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+  for (const Ring& r : rings)
+    for (const Vec2& p : r) {
+      tmin = std::min(tmin, p.dot(n));
+      tmax = std::max(tmax, p.dot(n));
+    }
+  std::vector<Segment> out;
+  if (!(tmin <= tmax)) return out;
+  const double k0 = std::ceil(tmin / spacing), k1 = std::floor(tmax / spacing);
+  if (k1 - k0 > 200000) throw std::invalid_argument("hatch too dense (more than 200000 lines)");
+  struct Crossing {
+    double u;
+    int winding;
+  };
+  std::vector<Crossing> xs;
+  // Counted, not `++k` on a double: from 2^53 on that would not advance (rings at 1e300 mm).
+  if (!(k1 >= k0)) return out;  // no line crosses (or rings at infinity)
+  const auto lines = static_cast<long long>(k1 - k0);
+  for (long long line = 0; line <= lines; ++line) {
+    const double t = (k0 + static_cast<double>(line)) * spacing;
+    xs.clear();
+    for (const Ring& r : rings) {
+      if (r.size() < 2) continue;
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const Vec2& a = r[i];
+        const Vec2& b = r[(i + 1) % r.size()];
+        const double an = a.dot(n), bn = b.dot(n);
+        if ((an > t) == (bn > t)) continue;
+        const Vec2 p = a + (t - an) / (bn - an) * (b - a);
+        xs.push_back({p.dot(d), bn > an ? 1 : -1});
+      }
+    }
+    std::sort(xs.begin(), xs.end(), [](const Crossing& x, const Crossing& y) {
+      return x.u < y.u || (x.u == y.u && x.winding < y.winding);
+    });
+    int winding = 0;
+    for (std::size_t j = 0; j + 1 < xs.size(); ++j) {
+      winding += xs[j].winding;
+      const bool inside = rule == FillRule::even_odd ? j % 2 == 0 : winding != 0;
+      if (inside && xs[j + 1].u > xs[j].u)
+        out.emplace_back(t * n + xs[j].u * d, t * n + xs[j + 1].u * d);
+    }
+  }
+  return out;
+}
+
+/// A circle as a polygon whose chords stray at most `tol` from it (same units as `r`).
+Ring circle_ring(const Vec2& c, double r, double r_mm) {
+  const double tol = 0.01;  // mm on paper, as the Cairo backend
+  const int n = circle_polygon_sides(r_mm, tol);
+  Ring ring;
+  for (int i = 0; i < n; ++i) ring.push_back(c + r * geom::unit(2 * geom::pi * i / n));
+  return ring;
+}
+
+double degrees_0_360(double rad) {
+  double d = std::fmod(geom::deg(rad), 360.0);
+  if (d < 0) d += 360.0;
+  return d == 360.0 ? 0.0 : d;
+}
+
+// ---- the drawing ------------------------------------------------------------------------------
+
+/// Lengths and points in drawing units.
+struct DrawingUnits {
+  const Placement* placement;
+  double metres_per_unit;  ///< 1 (m) or 0.3048 (ft)
+
+  Vec2 point(const Vec2& world) const { return world / metres_per_unit; }
+  double length(double metres) const { return metres / metres_per_unit; }
+  /// Drawing units per mm on paper.
+  double per_mm() const { return 1.0 / (placement->scale.mm_per_m() * metres_per_unit); }
+  /// A paper point (mm) back in drawing units, through the placement.
+  Vec2 from_paper(const Vec2& p) const {
+    return point(placement->world_origin +
+                 (p - placement->paper_origin) / placement->scale.mm_per_m());
+  }
+};
+
+class DxfPainter {
+ public:
+  DxfPainter(DL_Dxf& dxf, StringWriter& dw, const Style& style, const DrawingUnits& u)
+      : dxf_(dxf), dw_(dw), style_(style), u_(u) {}
+
+  void draw(const LaidItem& item, const std::string& layer) {
+    role_ = &item.role;
+    s_ = &style_.role(item.role);
+    layer_ = &layer;
+    std::visit(*this, item.shape);
+  }
+
+  /// One line of text at a drawing-units anchor, for the title layer.
+  void note(const std::string& layer, const std::string& role, const Vec2& at,
+            const std::string& text) {
+    role_ = &role;
+    s_ = &style_.role(role);
+    layer_ = &layer;
+    write_text(at, text, HAlign::left, VAlign::baseline, 0, s_->font_size_pt);
+  }
+
+  void operator()(const Polyline& p) {
+    if (p.points.size() < 2 || !s_->stroke.visible()) return;
+    polyline(p.points, p.closed, stroke());
+  }
+
+  void operator()(const Polygon& p) {
+    const bool opaque = s_->fill && s_->fill->a == 255;
+    if (opaque) solid_fill(p.rings, nullptr);
+    if (s_->hatch) {
+      std::vector<Ring> paper;
+      for (const Ring& r : p.rings) paper.push_back(to_paper(r));
+      hatch_lines(paper, p.rule, s_->hatch->angle, s_->hatch->spacing_mm);
+    }
+    if (const auto a = outline()) {
+      for (const Ring& r : p.rings)
+        if (r.size() >= 2) polyline(r, true, *a);
+    }
+  }
+
+  void operator()(const Circle& c) {
+    const bool opaque = s_->fill && s_->fill->a == 255;
+    if (opaque) solid_fill({}, &c);
+    if (s_->hatch) {
+      const double r_mm = u_.placement->to_paper(c.radius);
+      hatch_lines({circle_ring(u_.placement->to_paper(c.centre), r_mm, r_mm)}, FillRule::nonzero,
+                  s_->hatch->angle, s_->hatch->spacing_mm);
+    }
+    if (const auto a = outline()) {
+      const Vec2 q = u_.point(c.centre);
+      dxf_.writeCircle(dw_, DL_CircleData(q.x(), q.y(), 0, u_.length(c.radius)), *a);
+    }
+  }
+
+  void operator()(const Arc& a) {
+    if (!s_->stroke.visible() || a.end == a.start) return;
+    const Vec2 q = u_.point(a.centre);
+    const double r = u_.length(a.radius);
+    if (std::abs(a.end - a.start) >= 2 * geom::pi) {
+      dxf_.writeCircle(dw_, DL_CircleData(q.x(), q.y(), 0, r), stroke());
+      return;
+    }
+    const double from = std::min(a.start, a.end), to = std::max(a.start, a.end);
+    dxf_.writeArc(dw_, DL_ArcData(q.x(), q.y(), 0, r, degrees_0_360(from), degrees_0_360(to)),
+                  stroke());
+  }
+
+  void operator()(const PaperStroke& p) {
+    if (p.points.size() < 2 || !s_->stroke.visible()) return;
+    const DL_Attributes a = stroke(p.solid);
+    if (p.points.size() == 2 && !p.closed) {
+      line(u_.from_paper(p.points[0]), u_.from_paper(p.points[1]), a);
+      return;
+    }
+    std::vector<Vec2> world;
+    for (const Vec2& q : p.points) world.push_back(u_.from_paper(q) * u_.metres_per_unit);
+    polyline(world, p.closed, a);
+  }
+
+  void operator()(const PaperFill& p) {
+    // Halos are not written: CAD users lay the drawing over their own plan, where a mask would
+    // hide it (there is no WIPEOUT in plain DXF R2000 entities either).
+    if (p.halo || !s_->stroke.visible() || p.ring.size() < 3) return;
+    const Vec2 a = u_.from_paper(p.ring[0]), b = u_.from_paper(p.ring[1]),
+               c = u_.from_paper(p.ring[2]);
+    const Vec2 d = p.ring.size() > 3 ? u_.from_paper(p.ring[3]) : c;
+    dxf_.writeSolid(
+        dw_, DL_SolidData(a.x(), a.y(), 0, b.x(), b.y(), 0, c.x(), c.y(), 0, d.x(), d.y(), 0),
+        attributes(s_->stroke, -1, "CONTINUOUS"));
+  }
+
+  void operator()(const GlyphRun& g) {
+    if (g.glyphs.empty() || !s_->text_colour.visible()) return;
+    const std::string encoded = dxf_text(g.text);
+    if (encoded.empty()) return;
+    const Vec2 at = u_.from_paper(g.origin);
+    const DL_Attributes a = attributes(s_->text_colour, -1, "CONTINUOUS");
+    dxf_.writeText(dw_,
+                   DL_TextData(at.x(), at.y(), 0, at.x(), at.y(), 0, g.cap_mm * u_.per_mm(), 1.0, 0,
+                               0, 0, encoded, style_name(g.font), g.rotation),
+                   a);
+  }
+
+  // Not in a layout (resolved by lay_out()).
+  void operator()(const Text&) {}
+  void operator()(const Dimension&) {}
+  void operator()(const RadialDimension&) {}
+
+  void operator()(const Hatch& h) {
+    std::vector<Ring> paper;
+    for (const Ring& r : h.rings) paper.push_back(to_paper(r));
+    hatch_lines(paper, h.rule, h.angle, h.spacing_mm);
+  }
+
+ private:
+  DL_Attributes attributes(const Rgba& c, int lineweight, const std::string& linetype) const {
+    return DL_Attributes(*layer_, nearest_aci(c), true_colour(c), lineweight, linetype);
+  }
+
+  /// The role's line: colour, lineweight and (unless `solid`) its dash linetype.
+  DL_Attributes stroke(bool solid = false) const {
+    const bool dashed = !solid && !dash_pattern(*s_, u_.per_mm()).empty();
+    return attributes(s_->stroke, dxf_lineweight(s_->line_width_mm),
+                      dashed ? linetype_name(*role_) : "CONTINUOUS");
+  }
+
+  /// How a closed shape's outline is drawn: the stroke; or, for a translucent fill without a
+  /// stroke, a solid line in the fill's colour (the fill itself is not written); or not at all.
+  std::optional<DL_Attributes> outline() const {
+    if (s_->stroke.visible()) return stroke();
+    if (s_->fill && s_->fill->visible() && s_->fill->a != 255)
+      return attributes(*s_->fill, dxf_lineweight(s_->line_width_mm), "CONTINUOUS");
+    return std::nullopt;
+  }
+
+  Ring to_paper(const Ring& r) const {
+    Ring out;
+    out.reserve(r.size());
+    for (const Vec2& p : r) out.push_back(u_.placement->to_paper(p));
+    return out;
+  }
+
+  void polyline(const std::vector<Vec2>& pts, bool closed, const DL_Attributes& a) {
+    // Flag 128: the linetype runs on across vertices (curves are many short segments).
+    dxf_.writePolyline(
+        dw_, DL_PolylineData(static_cast<int>(pts.size()), 0, 0, (closed ? 1 : 0) | 128), a);
+    for (const Vec2& p : pts) {
+      const Vec2 q = u_.point(p);
+      dxf_.writeVertex(dw_, DL_VertexData(q.x(), q.y(), 0, 0));
+    }
+    dxf_.writePolylineEnd(dw_);
+  }
+
+  void line(const Vec2& a, const Vec2& b, const DL_Attributes& attr) {
+    dxf_.writeLine(dw_, DL_LineData(a.x(), a.y(), 0, b.x(), b.y(), 0), attr);
+  }
+
+  /// A solid HATCH in the role's fill colour: of `rings` (world), or of `circle`.
+  void solid_fill(const std::vector<Ring>& rings, const Circle* circle) {
+    const DL_Attributes a = attributes(*s_->fill, dxf_lineweight(s_->line_width_mm), "CONTINUOUS");
+    int loops = circle ? 1 : 0;
+    for (const Ring& r : rings)
+      if (r.size() >= 3) ++loops;
+    if (loops == 0) return;
+    const DL_HatchData data(loops, true, 1.0, 0.0, "SOLID");
+    dxf_.writeHatch1(dw_, data, a);
+    if (circle) {
+      const Vec2 q = u_.point(circle->centre);
+      dxf_.writeHatchLoop1(dw_, DL_HatchLoopData(1));
+      dxf_.writeHatchEdge(
+          dw_, DL_HatchEdgeData(q.x(), q.y(), u_.length(circle->radius), 0, 2 * geom::pi, true));
+      dxf_.writeHatchLoop2(dw_, DL_HatchLoopData(1));
+    }
+    for (const Ring& r : rings) {
+      if (r.size() < 3) continue;
+      const DL_HatchLoopData loop(static_cast<int>(r.size()));
+      dxf_.writeHatchLoop1(dw_, loop);
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const Vec2 p = u_.point(r[i]), q = u_.point(r[(i + 1) % r.size()]);
+        dxf_.writeHatchEdge(dw_, DL_HatchEdgeData(p.x(), p.y(), q.x(), q.y()));
+      }
+      dxf_.writeHatchLoop2(dw_, loop);
+    }
+    dxf_.writeHatch2(dw_, data, a);
+  }
+
+  /// Hatch lines over paper-space rings, as LINEs with the role's line.
+  void hatch_lines(const std::vector<Ring>& paper, FillRule rule, double angle, double spacing) {
+    if (!s_->stroke.visible()) return;
+    const DL_Attributes a = stroke();
+    for (const auto& [p, q] : hatch_segments(paper, rule, angle, spacing))
+      line(u_.from_paper(p), u_.from_paper(q), a);
+  }
+
+  /// Text at `anchor` (drawing units), laid out like the Cairo backend.
+  void write_text(const Vec2& anchor, const std::string& text, HAlign h, VAlign v, double rotation,
+                  double size_pt) {
+    if (text.empty() || !s_->text_colour.visible()) return;
+    std::vector<std::string> lines;
+    for (std::size_t start = 0;;) {
+      const std::size_t nl = text.find('\n', start);
+      lines.push_back(text.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
+      if (nl == std::string::npos) break;
+      start = nl + 1;
+    }
+    const double em = size_pt * mm_per_pt * u_.per_mm();
+    const double cap = cap_per_em * em, spacing = 1.2 * em;
+    const int hj = h == HAlign::left ? 0 : h == HAlign::centre ? 1 : 2;
+    const DL_Attributes a = attributes(s_->text_colour, -1, "CONTINUOUS");
+    const char* style = style_name(s_->font);
+    const auto put = [&](const Vec2& at, const std::string& line, int vj) {
+      const std::string encoded = dxf_text(line);
+      if (encoded.empty()) return;
+      dxf_.writeText(dw_,
+                     DL_TextData(at.x(), at.y(), 0, at.x(), at.y(), 0, cap, 1.0, 0, hj, vj, encoded,
+                                 style, rotation),
+                     a);
+    };
+    if (lines.size() == 1) {
+      const int vj = v == VAlign::baseline ? 0
+                     : v == VAlign::bottom ? 1
+                     : v == VAlign::middle ? 2
+                                           : 3;
+      put(anchor, lines[0], vj);
+      return;
+    }
+    const double n1 = static_cast<double>(lines.size() - 1);
+    double b0 = 0;  // the first baseline, in the text's frame (y up, anchor at the origin)
+    switch (v) {
+      case VAlign::baseline:
+        b0 = 0;
+        break;
+      case VAlign::top:
+        b0 = -cap;
+        break;
+      case VAlign::middle:
+        b0 = (n1 * spacing - cap) / 2;
+        break;
+      case VAlign::bottom:
+        b0 = n1 * spacing + descent_per_em * em;
+        break;
+    }
+    const Vec2 up(-std::sin(rotation), std::cos(rotation));
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      put(anchor + (b0 - static_cast<double>(i) * spacing) * up, lines[i], 0);
+  }
+
+  DL_Dxf& dxf_;
+  StringWriter& dw_;
+  const Style& style_;
+  DrawingUnits u_;
+  const std::string* role_ = nullptr;
+  const RoleStyle* s_ = nullptr;
+  const std::string* layer_ = nullptr;
+};
+
+// ---- sections ---------------------------------------------------------------------------------
+
+void header_var(StringWriter& dw, const char* name) {
+  dw.dxfString(9, name);
+}
+
+void write_header(StringWriter& dw, Units units, const Box& ext) {
+  dw.sectionHeader();
+  header_var(dw, "$ACADVER");
+  dw.dxfString(1, "AC1015");
+  header_var(dw, "$DWGCODEPAGE");
+  dw.dxfString(3, "ANSI_1252");
+  header_var(dw, "$INSBASE");
+  dw.coord(10, 0, 0, 0);
+  header_var(dw, "$EXTMIN");
+  dw.coord(10, ext.min.x(), ext.min.y(), 0);
+  header_var(dw, "$EXTMAX");
+  dw.coord(10, ext.max.x(), ext.max.y(), 0);
+  header_var(dw, "$LTSCALE");
+  dw.dxfReal(40, 1.0);
+  header_var(dw, "$LUNITS");
+  dw.dxfInt(70, 2);  // decimal
+  header_var(dw, "$INSUNITS");
+  dw.dxfInt(70, units == Units::ft ? 2 : 6);  // 2 = feet, 6 = metres
+  header_var(dw, "$MEASUREMENT");
+  dw.dxfInt(70, units == Units::ft ? 0 : 1);  // 0 = imperial, 1 = metric
+  header_var(dw, "$HANDSEED");
+  dw.dxfString(5, std::string(handseed_placeholder));
+  dw.sectionEnd();
+}
+
+/// The *Active viewport, looking at `ext` on a page of aspect `aspect` (width / height).
+void write_vport(StringWriter& dw, const Box& ext, double aspect) {
+  dw.dxfString(0, "TABLE");
+  dw.dxfString(2, "VPORT");
+  dw.dxfHex(5, 0x8);
+  dw.dxfString(100, "AcDbSymbolTable");
+  dw.dxfInt(70, 1);
+  dw.dxfString(0, "VPORT");
+  dw.handle();
+  dw.dxfString(100, "AcDbSymbolTableRecord");
+  dw.dxfString(100, "AcDbViewportTableRecord");
+  dw.dxfString(2, "*Active");
+  dw.dxfInt(70, 0);
+  const Vec2 c = ext.centre();
+  const double height = std::max({ext.height(), ext.width() / aspect, 1.0}) * 1.1;
+  dw.dxfReal(10, 0.0);
+  dw.dxfReal(20, 0.0);
+  dw.dxfReal(11, 1.0);
+  dw.dxfReal(21, 1.0);
+  dw.dxfReal(12, c.x());
+  dw.dxfReal(22, c.y());
+  dw.dxfReal(13, 0.0);
+  dw.dxfReal(23, 0.0);
+  dw.dxfReal(14, 1.0);
+  dw.dxfReal(24, 1.0);
+  dw.dxfReal(15, 1.0);
+  dw.dxfReal(25, 1.0);
+  dw.coord(16, 0, 0, 1);  // view direction
+  dw.coord(17, 0, 0, 0);  // target
+  dw.dxfReal(40, height);
+  dw.dxfReal(41, aspect);
+  dw.dxfReal(42, 50.0);
+  dw.dxfReal(43, 0.0);
+  dw.dxfReal(44, 0.0);
+  dw.dxfReal(50, 0.0);
+  dw.dxfReal(51, 0.0);
+  dw.dxfInt(71, 0);
+  dw.dxfInt(72, 100);
+  dw.dxfInt(73, 1);
+  dw.dxfInt(74, 3);
+  dw.dxfInt(75, 0);
+  dw.dxfInt(76, 0);
+  dw.dxfInt(77, 0);
+  dw.dxfInt(78, 0);
+  dw.dxfInt(281, 0);
+  dw.dxfInt(65, 1);
+  dw.coord(110, 0, 0, 0);  // UCS origin and axes
+  dw.coord(111, 1, 0, 0);
+  dw.coord(112, 0, 1, 0);
+  dw.dxfInt(79, 0);
+  dw.dxfReal(146, 0.0);
+  dw.tableEnd();
+}
+
+/// A TrueType text style record (the table header is the caller's).
+void write_text_style(StringWriter& dw, const char* name, const char* file, const char* family,
+                      bool bold) {
+  dw.dxfString(0, "STYLE");
+  dw.handle();
+  dw.dxfString(100, "AcDbSymbolTableRecord");
+  dw.dxfString(100, "AcDbTextStyleTableRecord");
+  dw.dxfString(2, name);
+  dw.dxfInt(70, 0);
+  dw.dxfReal(40, 0.0);  // height not fixed
+  dw.dxfReal(41, 1.0);
+  dw.dxfReal(50, 0.0);
+  dw.dxfInt(71, 0);
+  dw.dxfReal(42, 2.5);
+  dw.dxfString(3, file);
+  dw.dxfString(4, "");
+  dw.dxfString(1001, "ACAD");
+  dw.dxfString(1000, family);
+  dw.dxfInt(1071, bold ? 0x2000000 : 0);
+}
+
+struct LinetypeDef {
+  std::string name, role;
+  std::vector<double> pattern;
+};
+
+}  // namespace
+
+int nearest_aci(const Rgba& c) {
+  if ((c.r == 0 && c.g == 0 && c.b == 0) || (c.r == 255 && c.g == 255 && c.b == 255)) return 7;
+  int best = 1;
+  long best_d = std::numeric_limits<long>::max();
+  for (int i = 1; i <= 255; ++i) {
+    if (i == 7) continue;
+    const auto p = aci_rgb(i);
+    const long dr = long{c.r} - p[0], dg = long{c.g} - p[1], db = long{c.b} - p[2];
+    const long d = dr * dr + dg * dg + db * db;
+    if (d < best_d) best = i, best_d = d;
+  }
+  return best;
+}
+
+int dxf_lineweight(double mm) {
+  static constexpr std::array<int, 24> standard = {0,  5,   9,   13,  15,  18,  20,  25,
+                                                   30, 35,  40,  50,  53,  60,  70,  80,
+                                                   90, 100, 106, 120, 140, 158, 200, 211};
+  const double h = mm * 100;
+  int best = standard[0];
+  for (int w : standard)
+    if (std::abs(w - h) < std::abs(best - h)) best = w;
+  return best;
+}
+
+std::string dxf_name(std::string_view name) {
+  std::string out;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    out += ok ? c : '_';
+  }
+  return out.empty() ? "layer" : out;
+}
+
+std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style& style,
+                          const PageSetup& page, const Placement& placement,
+                          const RenderOptions& options) {
+  const DrawingUnits u{&placement, metres_per(options.units)};
+  const double mm = u.per_mm();
+
+  // Names: one DXF layer per world layer, then the title layer; a linetype per dashed role.
+  NameSet layer_names;
+  std::vector<std::string> dxf_layers(scene.layers.size());
+  // Layers split by role: the DXF layer of each item (empty for the other layers).
+  std::vector<std::vector<std::string>> item_layers(scene.layers.size());
+  std::vector<std::string> table;  // every layer name, in order
+  std::vector<LinetypeDef> linetypes;
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    const LaidLayer& l = scene.layers[i];
+    if (l.space != Space::world) continue;
+    const auto& split = options.dxf_split_by_role;
+    if (std::find(split.begin(), split.end(), l.name) != split.end()) {
+      std::vector<std::pair<std::string, std::string>> by_role;  // role, DXF layer
+      for (const LaidItem& it : l.items) {
+        auto known = std::find_if(by_role.begin(), by_role.end(),
+                                  [&](const auto& p) { return p.first == it.role; });
+        if (known == by_role.end()) {
+          by_role.emplace_back(it.role, layer_names.claim(dxf_name(l.name + "-" + it.role)));
+          table.push_back(by_role.back().second);
+          known = std::prev(by_role.end());
+        }
+        item_layers[i].push_back(known->second);
+      }
+    } else {
+      dxf_layers[i] = layer_names.claim(dxf_name(l.name));
+      table.push_back(dxf_layers[i]);
+    }
+    for (const LaidItem& it : l.items) {
+      const RoleStyle& s = style.role(it.role);
+      if (!s.stroke.visible()) continue;
+      const auto known = std::find_if(linetypes.begin(), linetypes.end(),
+                                      [&](const LinetypeDef& d) { return d.role == it.role; });
+      if (known != linetypes.end()) continue;
+      std::vector<double> pattern = dash_pattern(s, mm);
+      if (!pattern.empty()) linetypes.push_back({linetype_name(it.role), it.role, pattern});
+    }
+  }
+  // Passed-through line work keeps its own layer names (made unique like the others).
+  std::vector<std::string> pass_layers;
+  {
+    std::vector<std::pair<std::string, std::string>> seen;  // given name, DXF name
+    for (const DxfPassThrough& p : options.dxf_pass_through) {
+      auto known =
+          std::find_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first == p.layer; });
+      if (known == seen.end()) {
+        seen.emplace_back(p.layer, layer_names.claim(dxf_name(p.layer)));
+        table.insert(table.begin() + static_cast<std::ptrdiff_t>(seen.size() - 1),
+                     seen.back().second);
+        known = std::prev(seen.end());
+      }
+      pass_layers.push_back(known->second);
+    }
+  }
+  const std::string title_layer = layer_names.claim("title");
+
+  // Blocks: each usable one (its layer laid out item for item as in the source scene, only
+  // polylines and polygons in its range), with the items it covers.
+  struct PlannedBlock {
+    const DxfBlock* block;
+    std::size_t layer;
+    std::string name;
+  };
+  std::vector<PlannedBlock> blocks;
+  std::vector<std::vector<int>> block_of(scene.layers.size());  // per laid item: block or -1
+  {
+    NameSet block_names;
+    for (const DxfBlock& b : options.dxf_blocks) {
+      std::size_t li = scene.layers.size();
+      for (std::size_t i = 0; i < scene.layers.size(); ++i)
+        if (scene.layers[i].name == b.layer && scene.layers[i].space == Space::world) li = i;
+      const Layer* src = source.find(b.layer);
+      if (li == scene.layers.size() || !src || b.count == 0) continue;
+      const auto& items = scene.layers[li].items;
+      if (items.size() != src->items.size() || b.first + b.count > items.size()) continue;
+      bool plain = true;
+      for (std::size_t k = b.first; k < b.first + b.count; ++k)
+        plain = plain && (std::holds_alternative<Polyline>(items[k].shape) ||
+                          std::holds_alternative<Polygon>(items[k].shape));
+      if (!plain) continue;
+      if (block_of[li].empty()) block_of[li].assign(items.size(), -1);
+      bool free = true;
+      for (std::size_t k = b.first; k < b.first + b.count; ++k) free = free && block_of[li][k] < 0;
+      if (!free) continue;
+      for (std::size_t k = b.first; k < b.first + b.count; ++k)
+        block_of[li][k] = static_cast<int>(blocks.size());
+      blocks.push_back({&b, li, block_names.claim(dxf_name(b.name))});
+    }
+  }
+  // A world point in a block's local frame.
+  const auto to_local = [](const DxfBlock& b, const Vec2& p) {
+    const Vec2 d = p - b.insert;
+    const double c = std::cos(b.rotation), s = std::sin(b.rotation);
+    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  const auto local_item = [&](const DxfBlock& b, LaidItem item) {
+    if (auto* pl = std::get_if<Polyline>(&item.shape))
+      for (Vec2& p : pl->points) p = to_local(b, p);
+    if (auto* pg = std::get_if<Polygon>(&item.shape))
+      for (Ring& r : pg->rings)
+        for (Vec2& p : r) p = to_local(b, p);
+    return item;
+  };
+
+  // The notes on the title layer, below the drawing.
+  std::vector<std::pair<std::string, std::string>> notes;  // role, text
+  if (!options.title.empty()) notes.emplace_back("title_text", options.title);
+  if (!options.subject.empty()) notes.emplace_back("legend", options.subject);
+  notes.emplace_back(
+      "legend",
+      fmt::format("Model space in {}; text, arrowheads and dashes sized for {}",
+                  options.units == Units::ft ? "feet" : "metres", placement.scale.label()));
+  const Box world = world_bounds(source);
+  Box ext;
+  if (!world.empty) {
+    ext.extend(u.point(world.min));
+    ext.extend(u.point(world.max));
+  }
+  const Vec2 corner = world.empty ? Vec2(0, 0) : ext.min;
+  std::vector<Vec2> note_at;
+  double y = corner.y() - 8 * mm;
+  for (const auto& [role, text] : notes) {
+    const double em = style.role(role).font_size_pt * mm_per_pt * mm;
+    y -= cap_per_em * em;
+    note_at.emplace_back(corner.x(), y);
+    ext.extend(note_at.back());
+    y -= 0.8 * em;
+  }
+
+  DL_Dxf dxf;
+  StringWriter dw;
+  write_header(dw, options.units, ext);
+
+  dw.sectionTables();
+  write_vport(dw, ext, page.width_mm() / page.height_mm());
+
+  dw.tableLinetypes(3 + static_cast<int>(linetypes.size()));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Solid line", 0, 0, 0.0));
+  for (LinetypeDef& lt : linetypes) {
+    double length = 0;
+    for (double x : lt.pattern) length += std::abs(x);
+    dxf.writeLinetype(
+        dw, DL_LinetypeData(lt.name, "offtrack " + lt.role, 0, static_cast<int>(lt.pattern.size()),
+                            length, lt.pattern.data()));
+  }
+  dw.tableEnd();
+
+  const auto layer_entry = [&](const std::string& name) {
+    dxf.writeLayer(dw, DL_LayerData(name, 0), DL_Attributes("", 7, -3, "CONTINUOUS", 1.0));
+  };
+  dw.tableLayers(static_cast<int>(table.size()) + 2);  // and "0" and the title layer
+  layer_entry("0");
+  for (const std::string& name : table) layer_entry(name);
+  layer_entry(title_layer);
+  dw.tableEnd();
+
+  dw.tableStyle(4);
+  dxf.writeStyle(dw, DL_StyleData("Standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
+  write_text_style(dw, "OFFTRACK", "DejaVuSans.ttf", "DejaVu Sans", false);
+  write_text_style(dw, "OFFTRACK_BOLD", "DejaVuSans-Bold.ttf", "DejaVu Sans", true);
+  write_text_style(dw, "OFFTRACK_MONO", "DejaVuSansMono.ttf", "DejaVu Sans Mono", false);
+  dw.tableEnd();
+  dxf.writeView(dw);
+  dxf.writeUcs(dw);
+  dw.tableAppid(1);
+  dxf.writeAppid(dw, "ACAD");
+  dw.tableEnd();
+  const double arrow = style.role("radii_dimensions").arrow_mm * mm;
+  dxf.writeDimStyle(dw, arrow, arrow / 2, arrow / 4, arrow / 4, arrow);
+  dxf.writeBlockRecord(dw);
+  for (const PlannedBlock& b : blocks) dxf.writeBlockRecord(dw, b.name);
+  dw.tableEnd();
+  dw.sectionEnd();
+
+  dw.sectionBlocks();
+  for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
+    dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
+    dxf.writeEndBlock(dw, name);
+  }
+  DxfPainter painter(dxf, dw, style, u);
+  for (const PlannedBlock& b : blocks) {
+    dxf.writeBlock(dw, DL_BlockData(b.name, 0, 0.0, 0.0, 0.0));
+    const auto& items = scene.layers[b.layer].items;
+    for (std::size_t k = b.block->first; k < b.block->first + b.block->count; ++k)
+      painter.draw(local_item(*b.block, items[k]), dxf_layers[b.layer]);
+    dxf.writeEndBlock(dw, b.name);
+  }
+  dw.sectionEnd();
+
+  dw.sectionEntities();
+  for (std::size_t i = 0; i < options.dxf_pass_through.size(); ++i) {
+    const DxfPassThrough& p = options.dxf_pass_through[i];
+    if (p.points.size() < 2) continue;
+    // Colour 256, lineweight -1, linetype BYLAYER: as the layer says.
+    const DL_Attributes a(pass_layers[i], 256, -1, -1, "BYLAYER");
+    dxf.writePolyline(
+        dw, DL_PolylineData(static_cast<int>(p.points.size()), 0, 0, p.closed ? 1 : 0), a);
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const Vec2 q = u.point(p.points[k]);
+      dxf.writeVertex(dw, DL_VertexData(q.x(), q.y(), 0, k < p.bulges.size() ? p.bulges[k] : 0.0));
+    }
+    dxf.writePolylineEnd(dw);
+  }
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    if (scene.layers[i].space != Space::world) continue;
+    const auto& items = scene.layers[i].items;
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const int bk = block_of[i].empty() ? -1 : block_of[i][k];
+      if (bk >= 0) {
+        const PlannedBlock& b = blocks[static_cast<std::size_t>(bk)];
+        if (k != b.block->first) continue;
+        const Vec2 at = u.point(b.block->insert);
+        dxf.writeInsert(dw,
+                        DL_InsertData(b.name, at.x(), at.y(), 0, 1, 1, 1,
+                                      degrees_0_360(b.block->rotation), 1, 1, 0, 0),
+                        DL_Attributes(dxf_layers[i], 256, -1, -1, "BYLAYER"));
+        continue;
+      }
+      painter.draw(items[k], item_layers[i].empty() ? dxf_layers[i] : item_layers[i][k]);
+    }
+  }
+  for (std::size_t i = 0; i < notes.size(); ++i)
+    painter.note(title_layer, notes[i].first, note_at[i], notes[i].second);
+  dw.sectionEnd();
+
+  dxf.writeObjects(dw);
+  dxf.writeObjectsEnd(dw);
+  dw.dxfEOF();
+
+  std::string& bytes = dw.bytes();
+  const std::size_t at = bytes.find(handseed_placeholder);
+  bytes.replace(at, handseed_placeholder.size(), fmt::format("{:X}", dw.getNextHandle()));
+  return std::move(bytes);
+}
+
+}  // namespace offtrack::render::detail

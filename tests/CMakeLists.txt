@@ -83,7 +83,10 @@ if(TARGET offtrack)
   include(bad/cases.cmake)
 endif()
 
-# The gallery: every template sheet renders to exactly the committed PNG (byte for byte).
+# The gallery: every template sheet renders to the committed PNG, byte for byte or within the
+# pixel tolerance of png_compare (another Cairo or FreeType may shade anti-aliasing differently).
+add_executable(png_compare gallery/png_compare.cpp)
+target_link_libraries(png_compare PRIVATE PkgConfig::CAIRO offtrack_warnings)
 file(GLOB OFFTRACK_GALLERY_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml
      ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml ${PROJECT_SOURCE_DIR}/templates/plan/*.toml)
 foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
@@ -91,18 +94,20 @@ foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
   get_filename_component(group ${dir} NAME)
   get_filename_component(name ${template} NAME_WE)
   add_test(NAME gallery.${group}.${name}
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh $<TARGET_FILE:png_compare>
                    ${PROJECT_SOURCE_DIR}/gallery/${group}-${name}.png $<TARGET_FILE:offtrack>
                    render ${template} --dpi 100)
 endforeach()
 
-# The figures (`offtrack figure`): each committed gallery/figure-NAME.png must render again exactly.
+# The figures (`offtrack figure`): each committed gallery/figure-NAME.png must render again (the
+# same tolerance).
 file(GLOB OFFTRACK_GALLERY_FIGURES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/gallery/figure-*.png)
 foreach(png ${OFFTRACK_GALLERY_FIGURES})
   get_filename_component(file ${png} NAME_WE)
   string(REGEX REPLACE "^figure-" "" name ${file})
   add_test(NAME gallery.figure.${name}
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh ${png} $<TARGET_FILE:offtrack>
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check.sh $<TARGET_FILE:png_compare> ${png}
+                   $<TARGET_FILE:offtrack>
                    figure ${name} --dpi 300 --caption below)
 endforeach()
 
@@ -121,6 +126,9 @@ add_test(NAME repo.format.clang_format
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/repo/format.sh ${PROJECT_SOURCE_DIR}
                  $<IF:$<BOOL:${OFFTRACK_CLANG_FORMAT}>,${OFFTRACK_CLANG_FORMAT},clang-format>)
 set_tests_properties(repo.format.clang_format PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME repo.docs.architecture
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/docs.cmake)
 add_test(NAME repo.names.test_cases
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/names.cmake)

@@ -5,11 +5,15 @@
 #   usage: sh tools/sanitize.sh [all|ci|CTEST_REGEX]
 #     all (default)  the whole suite but install.* (builds everything)
 #     ci             the CI subset, what .ci/run adds after the README's test command: the engine,
-#                    the readers and writers, and the bad-input table — ctest -R '^(geom|io|bad)\.'
-#                    (builds offtrack, test_geom and test_io only)
+#                    the readers and writers, the renderer, the composition (sheets, figures,
+#                    styles), the fuzz regressions and the whole bad-input table —
+#                    ctest -R '^(geom|io|render|compose|fuzz|bad)\.' (builds offtrack and those
+#                    suites only)
 #     CTEST_REGEX    the tests matching it (builds everything), e.g. '^cli\.trace\.'
 # Prints the wall and CPU time of the build and of the tests. Run it with `nice` on a shared
-# machine.
+# machine. The sanitizer build is a unity build, one unit a folder (-DOFFTRACK_UNITY_BUILD=ON): it
+# compiles in less CPU time than file by file, and it is how CI checks that the other build mode
+# still compiles (the README's build is file by file).
 set -eu
 cd "$(dirname "$0")/.."
 dir=build-sanitize
@@ -22,10 +26,18 @@ command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
 # shellcheck disable=SC2086
 cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DOFFTRACK_BUILD_BENCH=OFF >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DOFFTRACK_BUILD_BENCH=OFF \
+  -DOFFTRACK_UNITY_BUILD=ON >/dev/null
+# The fuzz-regression replayers (fuzz/replay.cmake): one a folder of fuzz/regressions/ with files.
+replay_targets() {
+  for d in fuzz/regressions/*/; do
+    if [ -n "$(ls -A "$d")" ]; then printf 'replay_%s ' "$(basename "$d")"; fi
+  done
+}
 case $what in
   all) targets="" regex="" ;;
-  ci) targets="--target offtrack test_geom test_io" regex='^(geom|io|bad)\.' ;;
+  ci) targets="--target offtrack test_geom test_io test_render test_compose $(replay_targets)"
+      regex='^(geom|io|render|compose|fuzz|bad)\.' ;;
   *) targets="" regex=$what ;;
 esac
 # CPU seconds (user + system) of the finished children of this shell, from `times` run in this

@@ -1,14 +1,14 @@
 // The renderer's public interface: a Scene, a Style, a page and a placement in; the file's bytes
 // out.
 //
-//   render::Scene scene;                                 // world metres (scene.hpp)
+//   render::Scene scene;  // world metres (scene.hpp)
 //   scene.layer("paths").add(render::Polyline{pts}, "lead_path");
-//   render::Style style = ...;                           // a value (compose/style_file.hpp reads
-//   files) render::PageSetup page{render::parse_paper("A3"), render::Orientation::landscape, {}};
+//   render::Style style = ...;  // a value (compose/style_file.hpp reads files)
+//   render::PageSetup page{render::parse_paper("A3"), render::Orientation::landscape, {}};
 //   auto scale = render::parse_scale("1:200");
 //   auto placement = render::place_centred(render::world_bounds(scene), scale, page.drawable());
-//   std::string bytes = render::render_to_memory(scene, style, page, placement,
-//   render::Format::pdf);
+//   std::string bytes =
+//       render::render_to_memory(scene, style, page, placement, render::Format::pdf);
 //   // the caller writes the bytes (the CLI: io::AtomicOutput)
 //
 // Exactness: the page is exactly the paper size (PDF in points, 1 pt = 25.4/72 mm; SVG in mm with

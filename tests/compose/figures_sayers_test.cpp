@@ -30,7 +30,8 @@ const geom::Vehicle& table1() {
 TEST_CASE("compose.figures_sayers.catalogue_entries_and_bad_parameters") {
   FigureInputs in;
   in.vehicle = &table1();
-  for (const char* n : {"sayers-2", "sayers-3", "sayers-4", "sayers-11", "sayers-13"}) {
+  for (const char* n :
+       {"sayers-2", "sayers-3", "sayers-4", "sayers-11", "sayers-13", "sayers-13-offtracking"}) {
     const FigureDef* def = find_figure(n);
     REQUIRE(def != nullptr);
     CHECK(def->vehicle == "sayers-table1");
@@ -40,6 +41,8 @@ TEST_CASE("compose.figures_sayers.catalogue_entries_and_bad_parameters") {
   CHECK_THROWS_WITH(make_figure(*find_figure("sayers-4"), {{"R", 41}}, in),
                     Catch::Contains("eq. (3)"));
   CHECK_THROWS_AS(make_figure(*find_figure("sayers-13"), {{"turn", 10}}, in),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(make_figure(*find_figure("sayers-13-offtracking"), {{"R", 10}}, in),
                   std::invalid_argument);
   CHECK_THROWS_AS(make_figure(*find_figure("sayers-3"), {{"laps", 1.5}}, in),
                   std::invalid_argument);
@@ -148,5 +151,58 @@ TEST_CASE("compose.figures_sayers.figs3_4_configurations_are_the_steady_radii_of
   for (std::size_t j = 0; j < 2; ++j) {
     const geom::Vec2 body = s4.front[j] - s4.rear[j];
     CHECK(std::abs(body.normalized().dot(s4.rear[j].normalized())) < 1e-6);
+  }
+}
+
+TEST_CASE("compose.figures_sayers.fig13_plan_pushed_stretches_of_axle_centre_and_wheels") {
+  const geom::Vehicle& v = table1();
+  const double R = 41 * ft, approach = 60 * ft, turn = geom::rad(1080);
+  const SayersFig13Traces f = sayers_fig13_traces(v, approach, R, turn, 720);
+  REQUIRE(f.distance.size() == 721);
+  // The axle centre's stretch is the solver's pushed_backwards event (a different detector).
+  const SayersOfftracking o = sayers_offtracking(v, approach, R, turn, 60);
+  REQUIRE(o.pushed.size() == 1);
+  REQUIRE(f.axle_pushed.size() == 1);
+  CHECK(f.axle_pushed[0].begin == Approx(o.pushed[0].s_begin).margin(1e-5));
+  CHECK(f.axle_pushed[0].end == Approx(o.pushed[0].s_end).margin(1e-5));
+  REQUIRE(f.inner_pushed.size() == 1);
+  REQUIRE(f.outer_pushed.size() == 1);
+  auto turned = [&](double d) { return geom::deg(d / R); };
+  INFO("axle " << turned(f.axle_pushed[0].begin) << "-" << turned(f.axle_pushed[0].end)
+               << ", inner " << turned(f.inner_pushed[0].begin) << "-"
+               << turned(f.inner_pushed[0].end) << ", outer " << turned(f.outer_pushed[0].begin)
+               << "-" << turned(f.outer_pushed[0].end) << " degrees");
+  // "Shortly after 360 degrees" (the inner wheels), and the inner wheels reverse first.
+  CHECK(turned(f.inner_pushed[0].begin) > 360);
+  CHECK(turned(f.inner_pushed[0].begin) < turned(f.axle_pushed[0].begin));
+  CHECK(turned(f.axle_pushed[0].begin) < turned(f.outer_pushed[0].begin));
+  // Independent oracle for the wheels: the forward speed of the point (0, y) of the semitrailer
+  // is v - y w, v its axle's forward speed and w = d theta / ds (rigid body), from differences of
+  // the solved axle and heading (not of the wheel points).
+  const geom::Trajectory t = geom::solve(v, sayers_turn_path(approach, R, turn, 0));
+  const double half = 0.5 * v.units[1].track;
+  auto speed = [&](double d, double y) {
+    const double h = 1e-4, s = approach + d;
+    const geom::VehicleState a = t.at(s - h), b = t.at(s + h), c = t.at(s);
+    const geom::Vec2 dir(std::cos(c.theta[1]), std::sin(c.theta[1]));
+    const double vel = (b.rear[1] - a.rear[1]).dot(dir) / (2 * h);
+    const double w = (b.theta[1] - a.theta[1]) / (2 * h);
+    return vel - y * w;
+  };
+  const double margin = 0.01;  // metres of front-axle travel
+  for (const auto& [st, y] :
+       {std::pair{f.inner_pushed[0], -half}, std::pair{f.outer_pushed[0], half},
+        std::pair{f.axle_pushed[0], 0.0}}) {
+    CHECK(speed(st.begin - margin, y) > 0);
+    CHECK(speed(st.begin + margin, y) < 0);
+    CHECK(speed(0.5 * (st.begin + st.end), y) < 0);
+    CHECK(speed(st.end - margin, y) < 0);
+    CHECK(speed(st.end + margin, y) > 0);
+  }
+  // The traces: the front axle on its circle, the wheels a half track either side of the axle.
+  for (std::size_t i = 0; i < f.distance.size(); i += 60) {
+    CHECK((f.lead[i] - geom::Vec2(R, 0)).norm() == Approx(R).margin(1e-9));
+    CHECK((f.inner[i] - f.axle[i]).norm() == Approx(half).margin(1e-12));
+    CHECK((f.outer[i] - f.axle[i]).norm() == Approx(half).margin(1e-12));
   }
 }

@@ -157,7 +157,10 @@ Command add_trace(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "trace", "Trace every unit of a vehicle along a path; print the poses as CSV or JSON.");
   add_maneuver_options(app, *o);
-  app->add_option("--method", o->method, "adaptive (default), exact or sayers")
+  app->add_option("--method", o->method,
+                  "adaptive (default), exact or sayers (Sayers 1986, eqs. (10)-(23), with the "
+                  "heading taken from the rear axle to its front point instead of eq. (6), "
+                  "whose step-start curvature is unbounded where a unit is pushed backwards)")
       ->check(CLI::IsMember({"adaptive", "exact", "sayers"}));
   app->add_option("--step", o->step,
                   "sampling step DS in output units (default 1); also the integration step of "

@@ -288,12 +288,95 @@ Figure sayers_fig11(const FigureParams& p, const FigureInputs& in) {
 
 // ---- Fig. 13: the continued turn
 
-Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
-  const geom::Vehicle& v = sayers_vehicle(in);
+void sayers_check_fig13(const FigureParams& p) {
   need_positive(p, "R");
   if (!(get(p, "R") >= 20 && get(p, "R") <= 300)) bad("R must be in [20, 300] ft");
   const double turn_deg = get(p, "turn");
   if (!(turn_deg >= 90 && turn_deg <= 1800)) bad("turn must be in [90, 1800] degrees");
+}
+
+// "456°–940°" for each stretch, or "never" (degrees of turn at the front axle).
+std::string sayers_stretches(const std::vector<SayersPushedStretch>& v, double R) {
+  if (v.empty()) return "never";
+  std::string out;
+  for (const auto& e : v)
+    out += fmt::format("{}{:.0f}°–{:.0f}°", out.empty() ? "" : ", ", geom::deg(e.begin / R),
+                       geom::deg(e.end / R));
+  return out;
+}
+
+// The samples of `trace` inside the stretches (in = true) or outside them, the others NaN
+// (breaks); each part keeps the samples next to it, so the two parts meet.
+std::vector<Vec2> sayers_part(const SayersFig13Traces& t, const std::vector<Vec2>& trace,
+                              const std::vector<SayersPushedStretch>& stretches, bool in) {
+  const std::size_t n = trace.size();
+  std::vector<bool> inside(n, false);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto& e : stretches)
+      inside[i] = inside[i] || (t.distance[i] >= e.begin && t.distance[i] <= e.end);
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool keep = inside[i] == in;
+    if (i > 0) keep = keep || inside[i - 1] == in;
+    if (i + 1 < n) keep = keep || inside[i + 1] == in;
+    out.push_back(keep ? in_ft(trace[i]) : Vec2(NAN, NAN));
+  }
+  return out;
+}
+
+Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
+  const geom::Vehicle& v = sayers_vehicle(in);
+  sayers_check_fig13(p);
+  const double R = get(p, "R") * sayers_ft, turn_deg = get(p, "turn");
+  const SayersFig13Traces t = sayers_fig13_traces(v, 60 * sayers_ft, R, geom::rad(turn_deg), 3600);
+  Plot plot(sayers_options(
+      85, 120,
+      fmt::format(
+          "Fig. 13  The Sayers 1986 Table 1 tractor-semitrailer ({}) continuing a "
+          "{:g}-ft-radius right turn for {:g}° after a 60-ft approach, in plan: the "
+          "front-axle path and the traces of the semitrailer's axle centre and of its "
+          "inner (right) and outer wheels ($P_y$ = ±{:.2f} ft), each light where that point "
+          "is pulled and in its own heavier line where it is pushed backwards. Pushed (degrees of "
+          "turn): axle centre {}, "
+          "inner wheels {}, outer wheels {}. The articulation passes 180° (the trailer "
+          "would have to pass over the tractor, as Sayers notes); adaptive solver, "
+          "tolerance 10⁻⁸ m",
+          sayers_vehicle_values(v), get(p, "R"), turn_deg, 0.5 * v.units.back().track / sayers_ft,
+          sayers_stretches(t.axle_pushed, R), sayers_stretches(t.inner_pushed, R),
+          sayers_stretches(t.outer_pushed, R)),
+      "Sayers 1986 Fig. 13", 4));
+  Box box;
+  for (const auto* line : {&t.lead, &t.axle, &t.inner, &t.outer})
+    for (const auto& q : *line) box.extend(in_ft(q));
+  const double pad = 0.04 * box.width();
+  plot.view(box.min.x() - pad, box.max.x() + pad, box.min.y() - pad, box.max.y() + pad);
+  plot.curve(in_ft(t.lead), path_role, "front-axle path");
+  // Each trace light (grey) where its point is pulled, in its own heavier style where pushed.
+  struct Trace {
+    const std::vector<Vec2>* points;
+    const std::vector<SayersPushedStretch>* pushed;
+    const char* pulled_role;
+    const std::string& pushed_role;
+    const char* name;
+  };
+  const Trace traces[] = {
+      {&t.axle, &t.axle_pushed, "circle", centrode_role, "axle"},
+      {&t.inner, &t.inner_pushed, "plot_guide", tractrix_role, "inner wheels"},
+      {&t.outer, &t.outer_pushed, "plot_axle_line", evolute_role, "outer wheels"}};
+  for (const Trace& tr : traces) {
+    plot.curve(sayers_part(t, *tr.points, *tr.pushed, false), tr.pulled_role,
+               fmt::format("{}, pulled", tr.name));
+    if (!tr.pushed->empty())
+      plot.curve(sayers_part(t, *tr.points, *tr.pushed, true), tr.pushed_role,
+                 fmt::format("{}, pushed", tr.name));
+  }
+  return plot.finish();
+}
+
+Figure sayers_fig13_offtracking(const FigureParams& p, const FigureInputs& in) {
+  const geom::Vehicle& v = sayers_vehicle(in);
+  sayers_check_fig13(p);
+  const double turn_deg = get(p, "turn");
   const double R = get(p, "R") * sayers_ft;
   const auto o = sayers_offtracking(v, 60 * sayers_ft, R, geom::rad(turn_deg), 2400);
   std::string interval = "no interval in which a unit is pushed backwards";
@@ -305,7 +388,7 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
         geom::deg(o.pushed[0].s_begin / R), geom::deg(o.pushed[0].s_end / R));
   PlotOptions opt = sayers_options(
       85, 92,
-      fmt::format("Fig. 13  Radial offtracking $R - |OR_2|$ of the semitrailer "
+      fmt::format("Fig. 13 (replotted)  Radial offtracking $R - |OR_2|$ of the semitrailer "
                   "axle about the turn centre $O$ (+ inboard; negative at first, while "
                   "the axle is still back on the approach), Table 1 tractor-semitrailer "
                   "({}), in "
@@ -313,7 +396,7 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
                   "approach: {} "
                   "(geometric events of the solver)",
                   sayers_vehicle_values(v), get(p, "R"), turn_deg, interval),
-      "Sayers 1986 Fig. 13", 1);
+      "Sayers 1986 Fig. 13, offtracking against distance", 1);
   opt.equal_aspect = false;
   opt.x_label = "front-axle travel from the start of the turn [ft]";
   opt.y_label = "radial offtracking [ft]";
@@ -408,6 +491,83 @@ SayersOfftracking sayers_offtracking(const geom::Vehicle& vehicle, double approa
   return out;
 }
 
+namespace {
+
+// Velocity of the last unit's point (0, y) along the unit's heading, per metre of lead travel,
+// at lead arc length s: central differences of the solved positions (h = 1e-5 m).
+double sayers_forward_speed(const geom::Trajectory& t, double s, double y) {
+  const std::size_t last = t.at(s).rear.size() - 1;
+  const double h = 1e-5;
+  const geom::VehicleState a = t.at(s - h), b = t.at(s + h), c = t.at(s);
+  const Vec2 dir(std::cos(c.theta[last]), std::sin(c.theta[last]));
+  return (geom::unit_point(b, last, 0, y) - geom::unit_point(a, last, 0, y)).dot(dir) / (2 * h);
+}
+
+// Intervals of lead travel in [s0, s1] where that speed is negative: a scan every `scan` metres,
+// each sign change then bisected to 1e-6 m.
+std::vector<SayersPushedStretch> sayers_backwards(const geom::Trajectory& t, double s0, double s1,
+                                                  double y, double scan) {
+  std::vector<SayersPushedStretch> out;
+  auto root = [&](double a, double b) {
+    const bool fa = sayers_forward_speed(t, a, y) < 0;
+    while (b - a > 1e-6) {
+      const double m = 0.5 * (a + b);
+      ((sayers_forward_speed(t, m, y) < 0) == fa ? a : b) = m;
+    }
+    return 0.5 * (a + b);
+  };
+  const int n = static_cast<int>(std::ceil((s1 - s0) / scan));
+  double prev_s = s0;
+  bool prev = sayers_forward_speed(t, s0, y) < 0;
+  if (prev) out.push_back({s0, s1});
+  for (int i = 1; i <= n; ++i) {
+    const double s = s0 + (s1 - s0) * i / n;
+    const bool now = sayers_forward_speed(t, s, y) < 0;
+    if (now != prev) {
+      const double x = root(prev_s, s);
+      if (now)
+        out.push_back({x, s1});
+      else
+        out.back().end = x;
+    }
+    prev = now;
+    prev_s = s;
+  }
+  return out;
+}
+
+}  // namespace
+
+SayersFig13Traces sayers_fig13_traces(const geom::Vehicle& vehicle, double approach, double radius,
+                                      double turn, int samples) {
+  const geom::Trajectory t = geom::solve(vehicle, sayers_turn_path(approach, radius, turn, 0));
+  SayersFig13Traces out;
+  const std::size_t last = vehicle.size() - 1;
+  const double half = 0.5 * vehicle.units[last].track;
+  geom::VehicleState st;
+  for (int i = 0; i <= samples; ++i) {
+    const double d = radius * turn * i / samples;
+    t.at(approach + d, st);
+    out.distance.push_back(d);
+    out.lead.push_back(st.lead.position);
+    out.axle.push_back(st.rear[last]);
+    out.inner.push_back(geom::unit_point(st, last, 0, -half));
+    out.outer.push_back(geom::unit_point(st, last, 0, half));
+  }
+  const double s0 = approach, s1 = approach + radius * turn - 1e-4, scan = 0.05;
+  auto shifted = [&](std::vector<SayersPushedStretch> v) {
+    for (auto& e : v) {
+      e.begin -= approach;
+      e.end -= approach;
+    }
+    return v;
+  };
+  out.axle_pushed = shifted(sayers_backwards(t, s0, s1, 0.0, scan));
+  out.inner_pushed = shifted(sayers_backwards(t, s0, s1, -half, scan));
+  out.outer_pushed = shifted(sayers_backwards(t, s0, s1, half, scan));
+  return out;
+}
+
 geom::VehicleState sayers_steady_configuration(const geom::Vehicle& vehicle, double radius,
                                                int laps) {
   geom::SolveOptions o;
@@ -443,11 +603,17 @@ std::vector<FigureDef> sayers_figures() {
                "sayers-table1",
                sayers_fig11});
   v.push_back({"sayers-13",
-               "Table 1 vehicle, offtracking in a 1080-degree turn (pushed back)",
+               "Table 1 vehicle, plan of a 1080-degree turn (trailer pushed back)",
                {{"R", 41, "radius of the front-axle centre's arc, ft"},
                 {"turn", 1080, "angle turned, degrees"}},
                "sayers-table1",
                sayers_fig13});
+  v.push_back({"sayers-13-offtracking",
+               "Table 1 vehicle, offtracking vs distance in the 1080-degree turn",
+               {{"R", 41, "radius of the front-axle centre's arc, ft"},
+                {"turn", 1080, "angle turned, degrees"}},
+               "sayers-table1",
+               sayers_fig13_offtracking});
   return v;
 }
 

@@ -5,8 +5,10 @@
 //   sayers-3   Fig. 3: the Pythagoras diagram of eq. (1) for the tractor alone in a steady turn;
 //   sayers-4   Fig. 4: eqs. (1)-(3) for the tractor-semitrailer in a steady turn;
 //   sayers-11  Fig. 11: the 41-ft right turns of 90, 180, 270 and 360 degrees overlaid;
-//   sayers-13  Fig. 13: offtracking vs distance in the 1080-degree turn, the interval in which
-//              the semitrailer is pushed backwards marked (geom/solve/events.hpp).
+//   sayers-13  Fig. 13: the plan view of the 1080-degree turn's traces (front axle, semitrailer
+//              axle centre, its inner and outer wheels), each trace's pushed stretch marked;
+//   sayers-13-offtracking  the same turn as radial offtracking against distance, the interval in
+//              which the semitrailer axle is pushed backwards marked (geom/solve/events.hpp).
 // The data functions below are what the figures draw, so tests can hold them against the solver
 // and the paper. Units: metres and radians in, the figures draw in feet (as the paper does).
 #pragma once
@@ -49,6 +51,22 @@ struct SayersOfftracking {
 };
 SayersOfftracking sayers_offtracking(const geom::Vehicle& vehicle, double approach, double radius,
                                      double turn, int samples);
+
+/// Fig. 13 as a plan view (metres): at `samples` + 1 equal steps of the arc (from its start), the
+/// front-axle centre, the last unit's axle centre and its inner (right, y = -track/2) and outer
+/// (left) wheels; and for each of the three rear points the intervals in which it runs backwards
+/// (its velocity along the unit's heading negative), located to 1e-6 m of lead travel by
+/// bisection on central differences of the solved positions. Distances from the start of the arc.
+struct SayersPushedStretch {
+  double begin = 0, end = 0;  ///< front-axle travel from the start of the arc, metres
+};
+struct SayersFig13Traces {
+  std::vector<double> distance;  ///< front-axle travel from the start of the arc, metres
+  std::vector<geom::Vec2> lead, axle, inner, outer;
+  std::vector<SayersPushedStretch> axle_pushed, inner_pushed, outer_pushed;
+};
+SayersFig13Traces sayers_fig13_traces(const geom::Vehicle& vehicle, double approach, double radius,
+                                      double turn, int samples);
 
 /// Figs. 3-4: the vehicle after `laps` counter-clockwise laps with its front point on the circle
 /// of `radius` about the origin (starting aligned at (radius, 0) heading north): the settled,

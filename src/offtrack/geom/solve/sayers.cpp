@@ -120,8 +120,16 @@ std::shared_ptr<const TrajectoryModel> solve_sayers(const Vehicle& vehicle, cons
       // |Delta + s delta|^2 = L^2 (eq. 20), solved for s (eq. 21).
       sj[j] =
           closest_root(delta.squaredNorm(), Delta.dot(delta), Delta.squaredNorm() - L * L, sj[j]);
-      rear[j] += sj[j] * delta;                               // eqs. (14)-(15)
-      theta[j] += sj[j] * rho[j];                             // eq. (6)
+      rear[j] += sj[j] * delta;  // eqs. (14)-(15)
+      // Heading: the direction from the new rear axle to its front point, which eq. (20) has
+      // just put a wheelbase away -- not eq. (6)'s theta += s_j rho_j. Where the axle stops and
+      // reverses (a unit pushed backwards), the denominator of eq. (13) passes through zero:
+      // rho_j -> infinity while s_j -> 0, and the product s_j rho_j, with rho_j from the step
+      // start and s_j from its end, is off by O(1) in one step. The heading then leaves the
+      // chord, and reversing amplifies the difference (Table 1, 1080-degree turn, 1-ft step:
+      // trailer axle 0.30 ft off at s = 386 ft, 66 ft at 500 ft; see sayers.hpp).
+      const Vec2 chord = f - rear[j];
+      theta[j] += wrap_pi(std::atan2(chord.y(), chord.x()) - theta[j]);
       f = rear[j] + vehicle.units[j].hitch * unit(theta[j]);  // eqs. (18)-(19)
     }
     s = s_new;

@@ -51,8 +51,9 @@ TEST_CASE("compose.figures_sayers.catalogue_entries_and_bad_parameters") {
 TEST_CASE("compose.figures_sayers.fig11_traces_agree_with_sayers_method_and_the_paper") {
   const geom::Vehicle& v = table1();
   const double R = 41 * ft, approach = 60 * ft, exit = 40 * ft;
-  // Sayers' own method (eqs. 10-23) at his 1-ft step and at a tenth of it: first order in the
-  // step, so its distance from the adaptive solution (tolerance 1e-8 m) shrinks ~10x.
+  // Sayers' own method (eqs. 10-23, heading from the chord: sayers.hpp) at his 1-ft step and at
+  // a tenth of it: second order in the step away from axle reversals (none in these turns), so
+  // its distance from the adaptive solution (tolerance 1e-8 m) shrinks ~100x (first order: 10x).
   auto worst_at = [&](double step) {
     geom::SolveOptions so;
     so.method = geom::Method::sayers;
@@ -82,9 +83,9 @@ TEST_CASE("compose.figures_sayers.fig11_traces_agree_with_sayers_method_and_the_
   const double at_1ft = worst_at(ft), at_tenth = worst_at(0.1 * ft);
   INFO("worst |adaptive - Sayers' method|: " << at_1ft << " m at 1 ft, " << at_tenth
                                              << " m at 0.1 ft");
-  CHECK(at_tenth < 0.015);  // measured 0.0113 m (0.037 ft)
-  CHECK(at_1ft / at_tenth > 7);
-  CHECK(at_1ft / at_tenth < 13);
+  CHECK(at_tenth < 1e-3);
+  CHECK(at_1ft / at_tenth > 30);
+  CHECK(at_1ft / at_tenth < 200);
   // Printed in the paper: "Equation 3 (the SAE formula) has no solution for this vehicle" at
   // 41 ft, and the caption's "45 ft to the outside front wheel", the nominal 41 + 4 ft (half the
   // 8-ft width). The left front wheel centre sits 4 ft out along the front axle, perpendicular to

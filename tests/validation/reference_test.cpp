@@ -75,7 +75,7 @@ TEST_CASE("validation.reference.adaptive_at_1e_9_m_and_exact_agree_with_the_40_d
   }
 }
 
-TEST_CASE("validation.reference.sayers_converges_to_the_reference_at_first_order_or_better") {
+TEST_CASE("validation.reference.sayers_converges_to_the_reference_at_second_order") {
   // Sayers Table 1 on the right turn, steps 1, 1/2, 1/4, 1/8 ft: the error ratio per halving
   // gives the measured order, printed.
   const Case c = cases().front();
@@ -89,18 +89,19 @@ TEST_CASE("validation.reference.sayers_converges_to_the_reference_at_first_order
     o.method = geom::Method::sayers;
     o.step = step_ft * 0.3048;
     o.initial_headings = pf.unit_headings;
-    // Compare at the reference rows that fall on the Sayers grid (multiples of 1 ft are not on the
-    // 0.5 m grid, so the comparison interpolates linearly between steps; the interpolation error
-    // is O(step^2) and does not mask a first-order method).
+    // Compare at the reference rows (multiples of 1 ft are not on the 0.5 m grid, so the
+    // comparison interpolates linearly between steps; that error is O(step^2) as well).
     errors.push_back(compare(geom::solve(vf.vehicle, pf.path, o), ref).position);
   }
   for (std::size_t k = 0; k + 1 < errors.size(); ++k) {
     const double order = std::log2(errors[k] / errors[k + 1]);
     std::cout << "sayers step " << std::pow(0.5, k) << " ft: error " << errors[k]
               << " m; measured order " << order << "\n";
-    // His heading update (eq. 6) is explicit in the step-start curvature: first order.
-    CHECK(order > 0.9);
-    CHECK(order < 1.2);
+    // With the heading taken from the chord (sayers.hpp) instead of eq. (6), each step's error
+    // is that of the arc's chord direction, O(step^3): second order (eq. (6) as printed, with
+    // its step-start curvature, was first order: 0.11 m at 1 ft). Measured 1.92, 2.04, 1.97.
+    CHECK(order > 1.7);
+    CHECK(order < 2.3);
   }
-  CHECK(errors.front() < 0.1);  // at his default 1 ft step: within 10 cm on a 60-ft truck
+  CHECK(errors.front() < 0.002);  // at his default 1 ft step (measured 0.75 mm on a 60-ft truck)
 }

@@ -40,8 +40,8 @@ std::vector<Vec2> in_ft(const std::vector<Vec2>& m) {
 PlotOptions sayers_options(double width, double height, std::string caption, std::string title,
                            int rows) {
   PlotOptions o = options(width, height, std::move(caption), std::move(title), rows);
-  o.x_label = "X [ft]";
-  o.y_label = "Y [ft]";
+  o.x_label = "$X$ [ft]";
+  o.y_label = "$Y$ [ft]";
   return o;
 }
 

@@ -40,7 +40,7 @@ Figure am_corner(const FigureParams& p) {
                   "($W = 0$) and of the inner rear wheel (semi-width $W$); the "
                   "narrowest roads. $L = {}$\u00a0m, $W = {}$\u00a0m, $X = {}$\u00a0m",
                   L, W, X),
-      "Alexander–Maddocks 1988, 90-degree corner", 2));
+      "Alexander–Maddocks 1988, 90-degree corner", 3));
   plot.view(-0.3 * L, 2.2 * L, -0.4 * L, 2.6 * L);
   plot.curve({{3 * L, 0}, {0, 0}, {0, 5 * L}}, path_role, "steering point");
   const Vec2 p0 = geom::simple_turn_point(L, 0.0, 0.0), pw = geom::simple_turn_point(L, W, 0.0);
@@ -52,8 +52,9 @@ Figure am_corner(const FigureParams& p) {
   }
   plot.curve(c0, centrode_role, "rear axle, $W = 0$");
   plot.curve(cw, tractrix_role, "inner rear wheel, $W$");
-  plot.curve({{X, 5 * L}, {X, Y0}, {3 * L, Y0}}, circle_role, "road edges at $Y_{\\mathrm{min}}$");
-  if (std::isfinite(YW)) plot.curve({{X, 5 * L}, {X, YW}, {3 * L, YW}}, "plot_guide");
+  plot.curve({{X, 5 * L}, {X, Y0}, {3 * L, Y0}}, circle_role, "road edge, $W = 0$");
+  if (std::isfinite(YW))
+    plot.curve({{X, 5 * L}, {X, YW}, {3 * L, YW}}, "plot_guide", "road edge, width $W$");
   plot.point({X, Y0}, "$Y_{\\mathrm{min}}(W = 0)$", LabelAt::ne);
   if (std::isfinite(YW)) plot.point({X, YW}, "$Y_{\\mathrm{min}}(W)$", LabelAt::ne);
   plot.point({0, 0}, "$O$", LabelAt::sw);

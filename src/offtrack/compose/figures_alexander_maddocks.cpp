@@ -72,13 +72,15 @@ Figure am_case(const FigureParams& p, int which) {
   const double kappa = Lk / L, R = 1 / kappa;
   const char* names[] = {"", "I (shallow turn, $Lκ < 1$)", "II (critical, $Lκ = 1$)",
                          "III (sharp turn, $Lκ > 1$)"};
-  Plot plot(
+  PlotOptions o =
       options(85, 100,
               fmt::format("Illustration of A–M §5, eqs. (5.1)–(5.8), Case {}: the fixed axle's "
                           "path while the steering point runs round a circle. $L = {}$\u00a0m, "
                           "$Lκ = {}$, {} turns",
                           names[which], L, Lk, turns),
-              fmt::format("Alexander–Maddocks 1988, Case {}", which), 2));
+              fmt::format("Alexander–Maddocks 1988, Case {}", which), 3);
+  o.legend_columns = 1;  // "steering point, R = 1/κ" is longer than half the width
+  Plot plot(o);
   const double ext = std::max(R, L);
   plot.view(-L - 0.2 * ext, R + 0.2 * ext + (which == 3 ? L : 0), -0.3 * ext - L,
             2 * R + 0.3 * ext);
@@ -176,13 +178,15 @@ Figure am_optimal(const FigureParams& p) {
   const geom::DistinguishedTrajectory traj(gamma, body);
   const auto lanes = geom::narrowest_equal_lanes(gamma, body);
   const double D = body.length();
-  Plot plot(options(
+  PlotOptions o = options(
       85, 104,
       fmt::format("Illustration of A–M §7 (Prop. 5), optimal corner maneuver ($γ = {}$°): the "
                   "distinguished trajectory, its envelope and the narrowest lanes "
                   "$w^* = {:.3f}$\u00a0m. Body: rear {}\u00a0m, front {}\u00a0m, width {}\u00a0m",
                   get(p, "gamma"), lanes.width, body.rear, body.front, body.width),
-      "Alexander–Maddocks 1988 section 7", 2));
+      "Alexander–Maddocks 1988 section 7", 4);
+  o.legend_columns = 1;  // entries longer than half the width
+  Plot plot(o);
   const Vec2 u2(std::cos(gamma), std::sin(gamma));
   plot.view(-0.2 * D + std::min(0.0, 1.2 * D * u2.x()), 1.4 * D, -0.2 * D, 1.5 * D);
   plot.curve({{3 * D, 0}, {0, 0}, 3 * D * u2}, path_role, "outer boundary (rays)");

@@ -246,9 +246,12 @@ tx::CircularTractrix circular(const FigureParams& p, tx::Branch branch) {
   return tx::CircularTractrix(a, rA, branch);
 }
 
-void circular_curves(Plot& plot, const tx::CircularTractrix& c, double phi_max, bool legend) {
+// zoom: the view holds the fixed centrode only, where the circle of A does not reach: no legend
+// entry for it.
+void circular_curves(Plot& plot, const tx::CircularTractrix& c, double phi_max, bool legend,
+                     bool zoom) {
   const double b = c.b();
-  plot.circle({0, 0}, c.rA(), path_role, legend ? "path of $A$ (circle $r_A$)" : "");
+  plot.circle({0, 0}, c.rA(), path_role, legend && !zoom ? "path of $A$ (circle $r_A$)" : "");
   plot.circle({0, 0}, b, "plot_guide", legend ? "asymptote $|OB| = b$" : "");
   const auto T = sample([&](double t) { return to_vec(c.B(t)); }, 0, phi_max, 1500);
   const auto lambda = sample([&](double t) { return c.first_evolute(t); }, 0, phi_max, 3000);
@@ -333,7 +336,7 @@ Figure circular_figure(const FigureParams& p, const CircularSpec& spec) {
     }
   }
   plot.view(view.min.x(), view.max.x(), view.min.y(), view.max.y());
-  circular_curves(plot, c, phi_max, true);
+  circular_curves(plot, c, phi_max, true, spec.zoom);
   for (std::size_t k = 0; k < configs.size(); ++k) {
     draw_bresse(plot, configs[k], !spec.family, !spec.family || k == 0, !spec.family);
     if (spec.family) plot.point(configs[k].instant_center, "", LabelAt::e);

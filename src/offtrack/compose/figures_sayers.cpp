@@ -329,21 +329,26 @@ Figure sayers_fig13(const FigureParams& p, const FigureInputs& in) {
   sayers_check_fig13(p);
   const double R = get(p, "R") * sayers_ft, turn_deg = get(p, "turn");
   const SayersFig13Traces t = sayers_fig13_traces(v, 60 * sayers_ft, R, geom::rad(turn_deg), 3600);
+  // His own method on his own case, as measured by geom.sayers.fig13_* (tests/geom).
+  const std::string his_method =
+      get(p, "R") == 41 && turn_deg == 1080
+          ? "; Sayers' stepping method reproduces these traces (within 0.06 ft at his 1-ft "
+            "step) only with each heading taken from the axle to the unit's front point; with "
+            "eq. (6) as printed it diverges once the axle reverses (66 ft off at s = 500 ft)"
+          : "";
   Plot plot(sayers_options(
-      85, 120,
+      85, 140,
       fmt::format(
-          "Fig. 13  The Sayers 1986 Table 1 tractor-semitrailer ({}) continuing a "
-          "{:g}-ft-radius right turn for {:g}° after a 60-ft approach, in plan: the "
-          "front-axle path and the traces of the semitrailer's axle centre and of its "
-          "inner (right) and outer wheels ($P_y$ = ±{:.2f} ft), each light where that point "
-          "is pulled and in its own heavier line where it is pushed backwards. Pushed (degrees of "
-          "turn): axle centre {}, "
-          "inner wheels {}, outer wheels {}. The articulation passes 180° (the trailer "
-          "would have to pass over the tractor, as Sayers notes); adaptive solver, "
-          "tolerance 10⁻⁸ m",
+          "Fig. 13  Sayers 1986 Table 1 tractor-semitrailer ({}), a {:g}-ft-radius right "
+          "turn continued for {:g}° after a 60-ft approach, in plan: front-axle path and "
+          "traces of the semitrailer's axle centre and inner (right) and outer wheels "
+          "($P_y$ = ±{:.2f} ft), light where pulled, heavier where pushed backwards: axle "
+          "centre {}, inner wheels {}, outer wheels {} of turn. The articulation passes 180° "
+          "(the trailer would pass over the tractor, as Sayers notes). Adaptive solver, "
+          "tolerance 10⁻⁸ m{}",
           sayers_vehicle_values(v), get(p, "R"), turn_deg, 0.5 * v.units.back().track / sayers_ft,
           sayers_stretches(t.axle_pushed, R), sayers_stretches(t.inner_pushed, R),
-          sayers_stretches(t.outer_pushed, R)),
+          sayers_stretches(t.outer_pushed, R), his_method),
       "Sayers 1986 Fig. 13", 4));
   Box box;
   for (const auto* line : {&t.lead, &t.axle, &t.inner, &t.outer})

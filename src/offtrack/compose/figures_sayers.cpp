@@ -1,5 +1,6 @@
 // Sayers 1986 figures (figures_sayers.hpp): Figs. 2-4 as labelled sketches of configurations the
-// solver computes, Fig. 11 as one plot of the four turns, Fig. 13 as offtracking vs distance.
+// solver computes, Fig. 11 as one plot of the four turns, Fig. 13 as the plan view of the
+// 1080-degree turn (and, as sayers-13-offtracking, offtracking vs distance).
 #include "offtrack/compose/figures_sayers.hpp"
 
 #include <fmt/format.h>

@@ -30,7 +30,8 @@ const geom::Vehicle& table1() {
 TEST_CASE("compose.figures_sayers.catalogue_entries_and_bad_parameters") {
   FigureInputs in;
   in.vehicle = &table1();
-  for (const char* n : {"sayers-2", "sayers-3", "sayers-4", "sayers-11", "sayers-13"}) {
+  for (const char* n :
+       {"sayers-2", "sayers-3", "sayers-4", "sayers-11", "sayers-13", "sayers-13-offtracking"}) {
     const FigureDef* def = find_figure(n);
     REQUIRE(def != nullptr);
     CHECK(def->vehicle == "sayers-table1");
@@ -41,6 +42,8 @@ TEST_CASE("compose.figures_sayers.catalogue_entries_and_bad_parameters") {
                     Catch::Contains("eq. (3)"));
   CHECK_THROWS_AS(make_figure(*find_figure("sayers-13"), {{"turn", 10}}, in),
                   std::invalid_argument);
+  CHECK_THROWS_AS(make_figure(*find_figure("sayers-13-offtracking"), {{"R", 10}}, in),
+                  std::invalid_argument);
   CHECK_THROWS_AS(make_figure(*find_figure("sayers-3"), {{"laps", 1.5}}, in),
                   std::invalid_argument);
 }
@@ -48,8 +51,9 @@ TEST_CASE("compose.figures_sayers.catalogue_entries_and_bad_parameters") {
 TEST_CASE("compose.figures_sayers.fig11_traces_agree_with_sayers_method_and_the_paper") {
   const geom::Vehicle& v = table1();
   const double R = 41 * ft, approach = 60 * ft, exit = 40 * ft;
-  // Sayers' own method (eqs. 10-23) at his 1-ft step and at a tenth of it: first order in the
-  // step, so its distance from the adaptive solution (tolerance 1e-8 m) shrinks ~10x.
+  // Sayers' own method (eqs. 10-23, heading from the chord: sayers.hpp) at his 1-ft step and at
+  // a tenth of it: second order in the step away from axle reversals (none in these turns), so
+  // its distance from the adaptive solution (tolerance 1e-8 m) shrinks ~100x (first order: 10x).
   auto worst_at = [&](double step) {
     geom::SolveOptions so;
     so.method = geom::Method::sayers;
@@ -79,9 +83,9 @@ TEST_CASE("compose.figures_sayers.fig11_traces_agree_with_sayers_method_and_the_
   const double at_1ft = worst_at(ft), at_tenth = worst_at(0.1 * ft);
   INFO("worst |adaptive - Sayers' method|: " << at_1ft << " m at 1 ft, " << at_tenth
                                              << " m at 0.1 ft");
-  CHECK(at_tenth < 0.015);  // measured 0.0113 m (0.037 ft)
-  CHECK(at_1ft / at_tenth > 7);
-  CHECK(at_1ft / at_tenth < 13);
+  CHECK(at_tenth < 1e-3);
+  CHECK(at_1ft / at_tenth > 30);
+  CHECK(at_1ft / at_tenth < 200);
   // Printed in the paper: "Equation 3 (the SAE formula) has no solution for this vehicle" at
   // 41 ft, and the caption's "45 ft to the outside front wheel", the nominal 41 + 4 ft (half the
   // 8-ft width). The left front wheel centre sits 4 ft out along the front axle, perpendicular to
@@ -148,5 +152,58 @@ TEST_CASE("compose.figures_sayers.figs3_4_configurations_are_the_steady_radii_of
   for (std::size_t j = 0; j < 2; ++j) {
     const geom::Vec2 body = s4.front[j] - s4.rear[j];
     CHECK(std::abs(body.normalized().dot(s4.rear[j].normalized())) < 1e-6);
+  }
+}
+
+TEST_CASE("compose.figures_sayers.fig13_plan_pushed_stretches_of_axle_centre_and_wheels") {
+  const geom::Vehicle& v = table1();
+  const double R = 41 * ft, approach = 60 * ft, turn = geom::rad(1080);
+  const SayersFig13Traces f = sayers_fig13_traces(v, approach, R, turn, 720);
+  REQUIRE(f.distance.size() == 721);
+  // The axle centre's stretch is the solver's pushed_backwards event (a different detector).
+  const SayersOfftracking o = sayers_offtracking(v, approach, R, turn, 60);
+  REQUIRE(o.pushed.size() == 1);
+  REQUIRE(f.axle_pushed.size() == 1);
+  CHECK(f.axle_pushed[0].begin == Approx(o.pushed[0].s_begin).margin(1e-5));
+  CHECK(f.axle_pushed[0].end == Approx(o.pushed[0].s_end).margin(1e-5));
+  REQUIRE(f.inner_pushed.size() == 1);
+  REQUIRE(f.outer_pushed.size() == 1);
+  auto turned = [&](double d) { return geom::deg(d / R); };
+  INFO("axle " << turned(f.axle_pushed[0].begin) << "-" << turned(f.axle_pushed[0].end)
+               << ", inner " << turned(f.inner_pushed[0].begin) << "-"
+               << turned(f.inner_pushed[0].end) << ", outer " << turned(f.outer_pushed[0].begin)
+               << "-" << turned(f.outer_pushed[0].end) << " degrees");
+  // "Shortly after 360 degrees" (the inner wheels), and the inner wheels reverse first.
+  CHECK(turned(f.inner_pushed[0].begin) > 360);
+  CHECK(turned(f.inner_pushed[0].begin) < turned(f.axle_pushed[0].begin));
+  CHECK(turned(f.axle_pushed[0].begin) < turned(f.outer_pushed[0].begin));
+  // Independent oracle for the wheels: the forward speed of the point (0, y) of the semitrailer
+  // is v - y w, v its axle's forward speed and w = d theta / ds (rigid body), from differences of
+  // the solved axle and heading (not of the wheel points).
+  const geom::Trajectory t = geom::solve(v, sayers_turn_path(approach, R, turn, 0));
+  const double half = 0.5 * v.units[1].track;
+  auto speed = [&](double d, double y) {
+    const double h = 1e-4, s = approach + d;
+    const geom::VehicleState a = t.at(s - h), b = t.at(s + h), c = t.at(s);
+    const geom::Vec2 dir(std::cos(c.theta[1]), std::sin(c.theta[1]));
+    const double vel = (b.rear[1] - a.rear[1]).dot(dir) / (2 * h);
+    const double w = (b.theta[1] - a.theta[1]) / (2 * h);
+    return vel - y * w;
+  };
+  const double margin = 0.01;  // metres of front-axle travel
+  for (const auto& [st, y] :
+       {std::pair{f.inner_pushed[0], -half}, std::pair{f.outer_pushed[0], half},
+        std::pair{f.axle_pushed[0], 0.0}}) {
+    CHECK(speed(st.begin - margin, y) > 0);
+    CHECK(speed(st.begin + margin, y) < 0);
+    CHECK(speed(0.5 * (st.begin + st.end), y) < 0);
+    CHECK(speed(st.end - margin, y) < 0);
+    CHECK(speed(st.end + margin, y) > 0);
+  }
+  // The traces: the front axle on its circle, the wheels a half track either side of the axle.
+  for (std::size_t i = 0; i < f.distance.size(); i += 60) {
+    CHECK((f.lead[i] - geom::Vec2(R, 0)).norm() == Approx(R).margin(1e-9));
+    CHECK((f.inner[i] - f.axle[i]).norm() == Approx(half).margin(1e-12));
+    CHECK((f.outer[i] - f.axle[i]).norm() == Approx(half).margin(1e-12));
   }
 }

@@ -40,7 +40,7 @@ Figure am_corner(const FigureParams& p) {
                   "($W = 0$) and of the inner rear wheel (semi-width $W$); the "
                   "narrowest roads. $L = {}$\u00a0m, $W = {}$\u00a0m, $X = {}$\u00a0m",
                   L, W, X),
-      "Alexander–Maddocks 1988, 90-degree corner", 2));
+      "Alexander–Maddocks 1988, 90-degree corner", 3));
   plot.view(-0.3 * L, 2.2 * L, -0.4 * L, 2.6 * L);
   plot.curve({{3 * L, 0}, {0, 0}, {0, 5 * L}}, path_role, "steering point");
   const Vec2 p0 = geom::simple_turn_point(L, 0.0, 0.0), pw = geom::simple_turn_point(L, W, 0.0);
@@ -52,8 +52,9 @@ Figure am_corner(const FigureParams& p) {
   }
   plot.curve(c0, centrode_role, "rear axle, $W = 0$");
   plot.curve(cw, tractrix_role, "inner rear wheel, $W$");
-  plot.curve({{X, 5 * L}, {X, Y0}, {3 * L, Y0}}, circle_role, "road edges at $Y_{\\mathrm{min}}$");
-  if (std::isfinite(YW)) plot.curve({{X, 5 * L}, {X, YW}, {3 * L, YW}}, "plot_guide");
+  plot.curve({{X, 5 * L}, {X, Y0}, {3 * L, Y0}}, circle_role, "road edge, $W = 0$");
+  if (std::isfinite(YW))
+    plot.curve({{X, 5 * L}, {X, YW}, {3 * L, YW}}, "plot_guide", "road edge, width $W$");
   plot.point({X, Y0}, "$Y_{\\mathrm{min}}(W = 0)$", LabelAt::ne);
   if (std::isfinite(YW)) plot.point({X, YW}, "$Y_{\\mathrm{min}}(W)$", LabelAt::ne);
   plot.point({0, 0}, "$O$", LabelAt::sw);
@@ -71,13 +72,15 @@ Figure am_case(const FigureParams& p, int which) {
   const double kappa = Lk / L, R = 1 / kappa;
   const char* names[] = {"", "I (shallow turn, $Lκ < 1$)", "II (critical, $Lκ = 1$)",
                          "III (sharp turn, $Lκ > 1$)"};
-  Plot plot(
+  PlotOptions o =
       options(85, 100,
               fmt::format("Illustration of A–M §5, eqs. (5.1)–(5.8), Case {}: the fixed axle's "
                           "path while the steering point runs round a circle. $L = {}$\u00a0m, "
                           "$Lκ = {}$, {} turns",
                           names[which], L, Lk, turns),
-              fmt::format("Alexander–Maddocks 1988, Case {}", which), 2));
+              fmt::format("Alexander–Maddocks 1988, Case {}", which), 3);
+  o.legend_columns = 1;  // "steering point, R = 1/κ" is longer than half the width
+  Plot plot(o);
   const double ext = std::max(R, L);
   plot.view(-L - 0.2 * ext, R + 0.2 * ext + (which == 3 ? L : 0), -0.3 * ext - L,
             2 * R + 0.3 * ext);
@@ -175,13 +178,15 @@ Figure am_optimal(const FigureParams& p) {
   const geom::DistinguishedTrajectory traj(gamma, body);
   const auto lanes = geom::narrowest_equal_lanes(gamma, body);
   const double D = body.length();
-  Plot plot(options(
+  PlotOptions o = options(
       85, 104,
       fmt::format("Illustration of A–M §7 (Prop. 5), optimal corner maneuver ($γ = {}$°): the "
                   "distinguished trajectory, its envelope and the narrowest lanes "
                   "$w^* = {:.3f}$\u00a0m. Body: rear {}\u00a0m, front {}\u00a0m, width {}\u00a0m",
                   get(p, "gamma"), lanes.width, body.rear, body.front, body.width),
-      "Alexander–Maddocks 1988 section 7", 2));
+      "Alexander–Maddocks 1988 section 7", 4);
+  o.legend_columns = 1;  // entries longer than half the width
+  Plot plot(o);
   const Vec2 u2(std::cos(gamma), std::sin(gamma));
   plot.view(-0.2 * D + std::min(0.0, 1.2 * D * u2.x()), 1.4 * D, -0.2 * D, 1.5 * D);
   plot.curve({{3 * D, 0}, {0, 0}, 3 * D * u2}, path_role, "outer boundary (rays)");

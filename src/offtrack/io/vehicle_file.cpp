@@ -18,9 +18,57 @@ Units read_units(const Table& t) {
   return *parse_units(t.choice("units", {"m", "ft"}));
 }
 
+// steer = { mode = "self", at = X, lock_deg = D } | { mode = "command", gain = k [, lock_deg] } |
+// { mode = "rear", ratio = r [, lock_deg] } (vehicle_file.hpp).
+geom::AxleSteer read_steer(const Table& unit, std::size_t index, double to_m) {
+  const Table t = unit.table("steer");
+  const std::string mode = t.choice("mode", {"self", "command", "rear"});
+  geom::AxleSteer st;
+  if (t.has("lock_deg")) {
+    const double lock = t.number("lock_deg");
+    if (!(lock > 0 && lock < 90))
+      throw t.error("lock_deg",
+                    fmt::format("must be an angle in degrees with 0 < x < 90 (got {})", lock),
+                    "the steered axle's largest angle either way from the unit axis");
+    st.lock = geom::rad(lock);
+  }
+  if (mode == "self") {
+    t.only({"mode", "at", "lock_deg"});
+    st.mode = geom::SteerMode::self;
+    if (!t.has("lock_deg"))
+      throw t.error("mode", "a self-steering (castor) axle needs lock_deg",
+                    "castors follow freely up to their lock and are rigid beyond it");
+    st.at = t.length("at", to_m, limits::axle);
+    if (index == 0 && st.at == 0)
+      throw t.error("at", "the first unit's front axle is already steered by the driver",
+                    "give the castor axle's distance behind the front axle");
+  } else {
+    const char* key = mode == "command" ? "gain" : "ratio";
+    t.only({"mode", key, "lock_deg"});
+    st.mode = mode == "command" ? geom::SteerMode::command : geom::SteerMode::rear;
+    if (mode == "command" && index == 0)
+      throw t.error("mode",
+                    "command steering follows the articulation of the unit's front coupling; "
+                    "the first unit has none",
+                    "steer the first unit's rear axle with mode = \"rear\"");
+    if (mode == "rear" && index != 0)
+      throw t.error("mode", "rear steering follows the driver's front steer: first unit only",
+                    "steer a trailer axle with mode = \"command\"");
+    st.gain = t.finite(key);
+    if (!st.lock && std::abs(st.gain) >= 0.5)
+      throw t.error(key,
+                    fmt::format("{} = {} can steer the axle to 90 degrees (|{}| x 180 >= 90), "
+                                "where the rolling constraint is singular",
+                                key, st.gain, key),
+                    "give lock_deg below 90, or |" + std::string(key) + "| < 0.5");
+  }
+  t.finish();
+  return st;
+}
+
 geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, double to_m) {
   t.only({"name", "wheelbase", "hitch", "width", "front_overhang", "length", "track", "axles",
-          "max_steer_deg", "max_articulation_deg"});
+          "max_steer_deg", "max_articulation_deg", "steer"});
   geom::Unit u;
   u.name = t.optional_string("name").value_or(fmt::format("unit {}", index + 1));
   // Every length is converted to metres first and then checked against its physical range
@@ -59,6 +107,10 @@ geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, doubl
                     fmt::format("must be an angle in degrees with 0 < x <= 180 (got {})", *art));
     u.max_articulation = geom::rad(*art);
   }
+  if (t.has("steer")) u.steer = read_steer(t, index, to_m);
+  if (u.steer.mode == geom::SteerMode::self && u.steer.at == u.wheelbase)
+    throw t.error("steer", "the castor axle sits at the effective rear axle",
+                  "the wheelbase is measured to the fixed axles; give the castor's own position");
   t.finish();
   return u;
 }

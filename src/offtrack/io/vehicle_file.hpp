@@ -13,6 +13,15 @@
 //     axles                 optional list, each >= 0: physical axles behind the front point
 //     max_steer_deg         optional, 0 < x < 90 degrees, first unit only
 //     max_articulation_deg  optional, 0 < x <= 180 degrees, not on the last unit
+//     steer                 optional inline table: the unit's effective rear axle is steered
+//                           (geom/vehicle/kinematics.hpp gives each mode's rolling constraint):
+//       { mode = "self", at = X, lock_deg = D }     castor X behind the front point, free up to
+//                                                   its lock D, rigid there (any unit, X > 0)
+//       { mode = "command", gain = k [, lock_deg] } angle k x articulation of the unit's front
+//                                                   coupling, against it (units 2..)
+//       { mode = "rear", ratio = r [, lock_deg] }   angle r x the front steer, against it (unit 1)
+//                           without lock_deg, |k| or |r| must be < 0.5 (a 90-degree axle angle
+//                           would make the chain singular)
 //
 // Lengths are converted to metres (1 ft = 0.3048 m exactly), angles to radians. Every error is an
 // InputError naming file, line, column and key; implausible values are warnings (plausibility.hpp).

@@ -128,6 +128,10 @@ Segment fit_clothoid(const Pose& a, const Pose& b, double length, double ka, dou
 
 RearGuided solve_rear_guided(const Vehicle& v, const Path& guide, double step) {
   validate(v);
+  if (v.any_steered())
+    throw std::invalid_argument(
+        "rear-guided path: the inverse chain is for fixed rear axles; this vehicle has a steered "
+        "axle (drive it forwards, or give the lead path)");
   if (!(step > 0 && std::isfinite(step))) throw std::invalid_argument("step must be > 0");
   const std::size_t n = v.size();
   RearGuided out;

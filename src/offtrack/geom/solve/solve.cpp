@@ -28,7 +28,7 @@ std::vector<double> initial_headings(const Vehicle& vehicle, const Path& path,
 }
 
 bool closed_form_applies(const Vehicle& vehicle, const Segment& seg) {
-  return vehicle.size() == 1 && seg.kind != SegmentKind::spiral;
+  return vehicle.size() == 1 && !vehicle.any_steered() && seg.kind != SegmentKind::spiral;
 }
 
 }  // namespace
@@ -39,7 +39,16 @@ Trajectory solve(const Vehicle& vehicle, const Path& path, const SolveOptions& o
   std::vector<std::string> notes;
   std::shared_ptr<const detail::TrajectoryModel> model;
 
-  if (options.method == Method::sayers) {
+  Method method = options.method;
+  // Sayers' stepping (sayers.hpp) knows only fixed axles: a steered vehicle is integrated
+  // adaptively, at the default tolerance unless one was given, and the trajectory says so.
+  if (method == Method::sayers && vehicle.any_steered()) {
+    method = Method::adaptive;
+    notes.push_back(
+        "sayers: his method has fixed rear axles only; this vehicle has a steered axle and was "
+        "integrated adaptively");
+  }
+  if (method == Method::sayers) {
     if (!(std::isfinite(options.step) && options.step > 0))
       throw std::invalid_argument("sayers: step must be positive and finite");
     model = detail::solve_sayers(vehicle, path, std::move(theta), options.step);
@@ -49,7 +58,11 @@ Trajectory solve(const Vehicle& vehicle, const Path& path, const SolveOptions& o
     const double tol = detail::heading_tolerance_for(vehicle, options.tolerance);
     auto pieces = std::make_shared<detail::PiecewiseModel>(path, vehicle.size());
     double work = 0;  // integration steps x units so far (work.hpp)
-    const bool exact = options.method == Method::exact;
+    const bool exact = method == Method::exact;
+    if (exact && vehicle.size() == 1 && vehicle.any_steered())
+      notes.push_back(
+          "exact: the tractrix closed forms are for a fixed rear axle; the steered unit was "
+          "integrated adaptively");
     if (exact && vehicle.size() > 1)
       notes.push_back(fmt::format(
           "exact: closed forms exist for a single unit only; the {} units were integrated "
@@ -69,7 +82,7 @@ Trajectory solve(const Vehicle& vehicle, const Path& path, const SolveOptions& o
                                                 end.direction * (piece.s1 - piece.s0));
         pieces->add(piece);
       } else {
-        if (exact && vehicle.size() == 1)
+        if (exact && vehicle.size() == 1 && !vehicle.any_steered())
           notes.push_back(fmt::format(
               "exact: segment {} is a spiral (no closed form); integrated adaptively", i + 1));
         theta = detail::integrate_segment(vehicle, path, i, std::move(theta), tol, *pieces, work,

@@ -10,6 +10,59 @@
 #include "offtrack/geom/solve/trajectory.hpp"
 
 namespace offtrack::geom {
+namespace {
+
+// The steered axle's modes and their ranges (vehicle.hpp, kinematics.hpp).
+void validate_steer(const AxleSteer& st, std::size_t j, double wheelbase, const std::string& who) {
+  if (!st.steered()) return;
+  if (st.lock && !(*st.lock > 0 && *st.lock < pi / 2))
+    throw std::invalid_argument(who + "steer lock must lie in (0, 90) degrees");
+  switch (st.mode) {
+    case SteerMode::self:
+      if (!st.lock) throw std::invalid_argument(who + "a self-steering axle needs its lock");
+      if (!(std::isfinite(st.at) && st.at > 0))
+        throw std::invalid_argument(
+            who +
+            "a self-steering axle's position behind the front point must be positive "
+            "(the front point of the first unit is its steered front axle)");
+      if (st.at == wheelbase)
+        throw std::invalid_argument(
+            who +
+            "a self-steering axle cannot be the effective rear axle itself (the fixed "
+            "axles set the wheelbase)");
+      return;
+    case SteerMode::command:
+      if (j == 0)
+        throw std::invalid_argument(
+            who +
+            "command steering follows the articulation of the unit's front coupling; the "
+            "first unit has none (use rear steering)");
+      break;
+    case SteerMode::rear:
+      if (j != 0)
+        throw std::invalid_argument(
+            who +
+            "rear steering follows the front steer angle: first unit only (use command "
+            "steering on a trailer)");
+      break;
+    case SteerMode::none:
+      return;
+  }
+  if (!std::isfinite(st.gain)) throw std::invalid_argument(who + "steer gain must be finite");
+  // phi = -gain x an angle wrapped to (-pi, pi]: without a lock it must stay short of 90 degrees,
+  // where tan(phi) and with it the rolling constraint is singular.
+  if (!st.lock && std::abs(st.gain) * pi >= pi / 2)
+    throw std::invalid_argument(
+        who + "steer gain " + std::to_string(st.gain) +
+        " can turn the axle to 90 degrees (|gain| x 180 >= 90), where the chain is singular; "
+        "give the axle a lock below 90 degrees or |gain| < 0.5");
+}
+
+}  // namespace
+
+bool Vehicle::any_steered() const {
+  return std::any_of(units.begin(), units.end(), [](const Unit& u) { return u.steer.steered(); });
+}
 
 void validate(const Vehicle& vehicle) {
   if (vehicle.units.empty()) throw std::invalid_argument("vehicle: needs at least one unit");
@@ -35,6 +88,7 @@ void validate(const Vehicle& vehicle) {
       if (!(*u.max_steer > 0 && *u.max_steer < pi / 2))
         throw std::invalid_argument(who + "max steer must lie in (0, 90) degrees");
     }
+    validate_steer(u.steer, j, u.wheelbase, who);
     if (u.max_articulation) {
       if (j + 1 == vehicle.units.size())
         throw std::invalid_argument(who + "the last unit has no coupling to limit");

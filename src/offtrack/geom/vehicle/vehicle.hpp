@@ -18,6 +18,27 @@
 
 namespace offtrack::geom {
 
+/// How a unit's effective rear axle is steered (geom/vehicle/kinematics.hpp gives the rolling
+/// constraint of each mode, geom/theory/steady.hpp its steady state on a circle).
+enum class SteerMode {
+  none,     ///< a fixed axle: the rear axle R_j rolls along the unit axis
+  self,     ///< a castor axle `at` metres behind the front point, free up to `lock`, then rigid
+  command,  ///< R_j rolls at phi = -gain x articulation of the unit's front coupling (units 2..)
+  rear,     ///< R_j rolls at phi = -gain x the front steer angle (unit 1 only: rear steer)
+};
+
+/// The steered axle of a unit. The angles are those of the axle's rolling direction relative to
+/// the unit axis, radians, counter-clockwise positive; a positive gain steers AGAINST the front
+/// (the rear swings out, as command and rear steering do to cut offtracking).
+struct AxleSteer {
+  SteerMode mode = SteerMode::none;
+  double gain = 0.0;           ///< command: k (of the articulation); rear: r (of the steer); any
+                               ///< finite value, |gain| x 180 deg < 90 deg unless `lock` is given
+  std::optional<double> lock;  ///< |phi| limit, radians in (0, pi/2); required for self
+  double at = 0.0;             ///< self: castor axle position behind the front point, metres > 0
+  bool steered() const { return mode != SteerMode::none; }
+};
+
 struct Unit {
   std::string name;
   double wheelbase = 0.0;       ///< L_j, metres, > 0: front point to effective rear axle
@@ -31,6 +52,7 @@ struct Unit {
                                 ///< only; empty: one axle at the front point (unit 1) and one at L)
   std::optional<double> max_steer;         ///< steering lock, radians in (0, pi/2) (unit 1 only)
   std::optional<double> max_articulation;  ///< limit of |theta_j - theta_{j+1}|, radians in (0, pi]
+  AxleSteer steer;                         ///< the effective rear axle's steering (default: fixed)
 
   /// Body extent along the unit axis, measured from the effective rear axle (metres).
   double body_front_x() const { return wheelbase + front_overhang; }
@@ -43,6 +65,8 @@ struct Vehicle {
   std::vector<Unit> units;  ///< unit 1 first; at least one
 
   std::size_t size() const { return units.size(); }
+  /// True if any unit has a steered rear axle (SteerMode other than none).
+  bool any_steered() const;
 };
 
 /// Throws std::invalid_argument naming the unit and quantity if any dimension is non-finite or out

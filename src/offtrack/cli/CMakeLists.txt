@@ -21,7 +21,8 @@ set(OFFTRACK_CLI_SOURCES
     plan_check.cpp
     render.cpp
     steady.cpp
-    trace.cpp)
+    trace.cpp
+    vehicle.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_CLI_SOURCES})
 add_executable(offtrack ${OFFTRACK_CLI_SOURCES})
 # The command sits at the top of the build tree: build/offtrack. CLI11, most of its files' compile

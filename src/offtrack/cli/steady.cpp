@@ -39,7 +39,8 @@ std::vector<double> scaled(const std::vector<double>& xs, double to_m) {
 /// Why the steady state does not exist, in `units` (geom's reason speaks metres): the failing
 /// unit's front point runs on a radius shorter than its wheelbase.
 std::string reason_in(const geom::Vehicle& v, const geom::SteadyState& st, Units units) {
-  if (st.feasible || !st.failing_unit) return st.reason;
+  // A steered axle's reason is geom's own (its radius bound is not the wheelbase).
+  if (st.feasible || !st.failing_unit || v.any_steered()) return st.reason;
   const std::size_t j = *st.failing_unit;
   const double to_m = metres_per(units);
   const double front = j == 0 ? st.radius : st.hitch_radii.at(j - 1);

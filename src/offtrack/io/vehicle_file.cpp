@@ -118,12 +118,18 @@ geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, doubl
 VehicleFile vehicle_from(const Table& root) {
   if (root.has("segment") && !root.has("unit"))
     throw root.error("segment", "this is a path file, not a vehicle file", "give it to --path");
-  root.only({"name", "units", "source", "notes", "unit", "steer_rate_deg_s", "lock_to_lock_s"});
+  root.only({"name", "units", "source", "notes", "unit", "steer_rate_deg_s", "lock_to_lock_s",
+             "edition", "table", "assumptions", "class"});
   VehicleFile out;
   out.vehicle.name = root.string("name");
   out.units = read_units(root);
   out.vehicle.source = root.string("source");
   out.notes = root.optional_string("notes").value_or("");
+  out.provenance.edition = root.optional_string("edition").value_or("");
+  out.provenance.table = root.optional_string("table").value_or("");
+  out.provenance.assumptions = root.optional_string("assumptions").value_or("");
+  if (root.has("class"))
+    out.provenance.vehicle_class = root.choice("class", {"design", "checking"});
   if (!root.has("unit")) throw root.error("unit", "a vehicle needs at least one [[unit]]");
   const std::vector<Table> units = root.array_of_tables("unit");
   root.finish();

@@ -4,6 +4,11 @@
 //   units = "m" | "ft"      required: the unit of every length in the file
 //   source = "..."          required provenance text (where each number came from)
 //   notes = "..."           optional: assumptions made, values that are not data
+//   edition = "..."         optional: the edition of the source publication
+//   table = "..."           optional: the table (figure, page) of the source the numbers are from
+//   assumptions = "..."     optional: what the source does not give and was assumed
+//   class = "design" | "checking"   optional: a design vehicle (the road is laid out for it) or a
+//                           checking vehicle (it must get through, with encroachment) (Austroads)
 //   [[unit]]                one per unit, lead (steered) unit first; at least one
 //     name                  optional string (default "unit N")
 //     wheelbase             > 0: front point (steered axle / hitch) to effective rear axle
@@ -39,10 +44,18 @@
 
 namespace offtrack::io {
 
+/// Where a vehicle's numbers come from (the shipped library carries every field:
+/// templates/vehicles/README.md); empty when the file does not say.
+struct Provenance {
+  std::string edition, table, assumptions;
+  std::string vehicle_class;  ///< "design", "checking" or ""
+};
+
 struct VehicleFile {
   geom::Vehicle vehicle;   ///< validated, SI
   Units units = Units::m;  ///< the file's length unit
   std::string notes;       ///< the optional `notes` text ("" if absent)
+  Provenance provenance;   ///< edition, table, assumptions, class (each "" if absent)
   /// Steering rate, rad/s: `steer_rate_deg_s` (> 0), or 2 max_steer / `lock_to_lock_s` (> 0,
   /// needs max_steer_deg); for steering transitions (geom/path/plan_path.hpp). Absent: none.
   std::optional<double> steer_rate;

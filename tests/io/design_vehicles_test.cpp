@@ -128,7 +128,11 @@ TEST_CASE("io.design_vehicles.every_file_parses_with_a_source") {
     const auto vf = read_vehicle(dir + f);
     CHECK_FALSE(vf.vehicle.name.empty());
     CHECK_FALSE(vf.vehicle.source.empty());
-    CHECK_FALSE(vf.notes.empty());  // every shipped file states its assumptions
+    // Every shipped file gives its provenance in full (templates/vehicles/README.md).
+    CHECK_FALSE(vf.provenance.assumptions.empty());
+    CHECK_FALSE(vf.provenance.edition.empty());
+    CHECK_FALSE(vf.provenance.table.empty());
+    CHECK((vf.provenance.vehicle_class == "design" || vf.provenance.vehicle_class == "checking"));
     CHECK(vf.vehicle.size() >= 1);
   }
 }
@@ -147,7 +151,7 @@ TEST_CASE("io.design_vehicles.every_design_vehicle_has_a_file") {
 TEST_CASE("io.design_vehicles.steering_lock_only_where_derived") {
   // The CAD blocks' 28.6479 deg (0.5 rad) is a placeholder. A lock is stored only where AASHTO
   // publishes a minimum turning radius, as asin(L1 / CTR) (bicycle model) rounded up to 0.01 deg;
-  // `notes` must say so. No articulation limit is published for any vehicle.
+  // `assumptions` must say so. No articulation limit is published for any vehicle.
   for (const auto& f : vehicle_files()) {
     const auto vf = read_vehicle(dir + f);
     for (std::size_t j = 0; j < vf.vehicle.size(); ++j) {
@@ -156,8 +160,8 @@ TEST_CASE("io.design_vehicles.steering_lock_only_where_derived") {
       CHECK_FALSE(u.max_articulation.has_value());
       if (j > 0 || f.rfind("sayers", 0) == 0) CHECK_FALSE(u.max_steer.has_value());
       if (u.max_steer) {
-        CHECK_THAT(vf.notes, Catch::Contains("asin(L1 / CTR)"));
-        CHECK_THAT(vf.notes, Catch::Contains("DERIVED"));
+        CHECK_THAT(vf.provenance.assumptions, Catch::Contains("asin(L1 / CTR)"));
+        CHECK_THAT(vf.provenance.assumptions, Catch::Contains("DERIVED"));
       }
     }
   }

@@ -130,3 +130,58 @@ TEST_CASE("io.vehicle_file.wrong_types") {
   CHECK_THAT(vehicle_error(header + "[unit]\nwheelbase = 1\n"),
              Catch::Contains("key 'unit': expected an array of tables ([[unit]]), got a table"));
 }
+
+TEST_CASE("io.vehicle_file.steered_axles_and_provenance") {
+  using offtrack::geom::SteerMode;
+  const auto vf = read_vehicle_string(
+      header + "edition = 'e'\ntable = 't'\nclass = 'checking'\nassumptions = 'a'\n" +
+          with(tractor, "track = 8.0\n", "track = 8.0\nsteer = { mode = 'rear', ratio = 0.3 }\n") +
+          with(trailer, "track = 8.5\n",
+               "track = 8.5\nsteer = { mode = 'self', at = 44.0, lock_deg = 12 }\n"),
+      "v.toml");
+  CHECK(vf.provenance.edition == "e");
+  CHECK(vf.provenance.table == "t");
+  CHECK(vf.provenance.vehicle_class == "checking");
+  CHECK(vf.provenance.assumptions == "a");
+  CHECK(vf.vehicle.units[0].steer.mode == SteerMode::rear);
+  CHECK(vf.vehicle.units[0].steer.gain == 0.3);
+  CHECK_FALSE(vf.vehicle.units[0].steer.lock.has_value());
+  CHECK(vf.vehicle.units[1].steer.mode == SteerMode::self);
+  CHECK(vf.vehicle.units[1].steer.at == 44.0 * 0.3048);
+  CHECK(*vf.vehicle.units[1].steer.lock == offtrack::geom::rad(12));
+  const auto cmd = read_vehicle_string(
+      header + tractor +
+          with(trailer, "track = 8.5\n",
+               "track = 8.5\nsteer = { mode = 'command', gain = 0.8, lock_deg = 30 }\n"),
+      "v.toml");
+  CHECK(cmd.vehicle.units[1].steer.mode == SteerMode::command);
+  CHECK(cmd.vehicle.units[1].steer.gain == 0.8);
+}
+
+TEST_CASE("io.vehicle_file.bad_steered_axles_name_their_key") {
+  auto on_trailer = [](const std::string& steer) {
+    return vehicle_error(header + tractor +
+                         with(trailer, "track = 8.5\n", "track = 8.5\nsteer = " + steer + "\n"));
+  };
+  auto on_tractor = [](const std::string& steer) {
+    return vehicle_error(
+        header + with(tractor, "track = 8.0\n", "track = 8.0\nsteer = " + steer + "\n") + trailer);
+  };
+  CHECK_THAT(on_tractor("{ mode = 'command', gain = 0.3 }"),
+             Catch::Contains("v.toml:") && Catch::Contains("unit[1].steer.mode") &&
+                 Catch::Contains("first unit has none"));
+  CHECK_THAT(on_tractor("{ mode = 'self', at = 0, lock_deg = 10 }"),
+             Catch::Contains("unit[1].steer.at") && Catch::Contains("already steered"));
+  CHECK_THAT(on_trailer("{ mode = 'rear', ratio = 0.3 }"), Catch::Contains("first unit only"));
+  CHECK_THAT(on_trailer("{ mode = 'command', gain = 0.7 }"),
+             Catch::Contains("unit[2].steer.gain") && Catch::Contains("singular") &&
+                 Catch::Contains("lock_deg"));
+  CHECK_THAT(on_trailer("{ mode = 'self', at = 44.0 }"), Catch::Contains("needs lock_deg"));
+  CHECK_THAT(on_trailer("{ mode = 'command', gain = 0.3, lock_deg = 95 }"),
+             Catch::Contains("steer.lock_deg"));
+  CHECK_THAT(on_trailer("{ mode = 'castor' }"), Catch::Contains("steer.mode"));
+  CHECK_THAT(on_trailer("{ mode = 'command', ratio = 0.3 }"), Catch::Contains("ratio"));
+  CHECK_THAT(on_trailer("{ mode = 'self', at = 40.0, lock_deg = 10 }"),
+             Catch::Contains("effective rear axle"));
+  CHECK_THAT(vehicle_error(header + "class = 'maybe'\n" + tractor), Catch::Contains("class"));
+}

@@ -62,7 +62,8 @@ std::optional<UnitSteady> unit_steady(const Unit& u, double rf, double beta) {
   constexpr int kScan = 4096;
   double lo = -pi / 2, glo = g(lo);
   for (int i = 1; i <= kScan; ++i) {
-    const double hi = -pi / 2 + pi * i / kScan, ghi = g(hi);
+    double hi = -pi / 2 + pi * i / kScan;
+    const double ghi = g(hi);
     if (glo <= 0 && ghi > 0) {
       for (int k = 0; k < 200; ++k) {
         const double mid = 0.5 * (lo + hi);

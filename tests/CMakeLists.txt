@@ -55,7 +55,7 @@ offtrack_add_test_suite(geom
           curvature_test.cpp plan_path_test.cpp rear_guide_test.cpp
           design_turn_test.cpp euler_savary_test.cpp euler_savary_point_test.cpp events_test.cpp extreme_test.cpp jet_test.cpp metrics_test.cpp
           path_test.cpp steady_test.cpp swept_test.cpp tractrix_test.cpp translation_test.cpp
-          steered_axle_test.cpp unit_bresse_test.cpp work_test.cpp
+          steered_axle_test.cpp turning_circle_test.cpp unit_bresse_test.cpp work_test.cpp
   LIBS offtrack::geom fmt::fmt)
 offtrack_add_test_suite(io
   SOURCES atomic_file_test.cpp bicycle_params_file_test.cpp design_vehicles_test.cpp

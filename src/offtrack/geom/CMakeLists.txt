@@ -8,6 +8,7 @@ set(OFFTRACK_GEOM_SOURCES
     bicycle/quartic.cpp
     core/fresnel.cpp
     path/design_turn.cpp
+    path/turning_circle.cpp
     path/path.cpp
     path/plan_path.cpp
     path/rear_guide.cpp

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "offtrack/geom/core/vec.hpp"
+#include "offtrack/geom/path/turning_circle.hpp"
 #include "offtrack/io/follow_path.hpp"
 #include "offtrack/io/limits.hpp"
 #include "offtrack/io/path_file.hpp"
@@ -56,14 +57,69 @@ double overall_length(const geom::Vehicle& v) {
   return front - rear;
 }
 
-geom::DesignTurnSpec read_design_turn(const Table& t, double to_m, const geom::Vehicle& vehicle) {
-  t.only({"ctr", "outer_front_wheel_radius", "angle_deg", "turn", "approach", "exit"});
+// `turning_circle = { kerb_to_kerb = D } | { wall_to_wall = D }` or `cramp_angle_deg`: the CTR
+// solved from it (geom/path/turning_circle.hpp), and the note that prints it back.
+std::optional<double> read_turning_circle(const Table& t, double to_m, const geom::Vehicle& vehicle,
+                                          Units units, std::vector<std::string>& notes) {
+  const bool circle = t.has("turning_circle"), cramp = t.has("cramp_angle_deg");
+  if (!circle && !cramp) return std::nullopt;
+  for (const char* other : {"ctr", "outer_front_wheel_radius"})
+    if (t.has(other))
+      throw t.error(circle ? "turning_circle" : "cramp_angle_deg",
+                    fmt::format("give one radius specification: this one or `{}`", other));
+  if (circle && cramp)
+    throw t.error("cramp_angle_deg", "give `turning_circle` or `cramp_angle_deg`, not both");
+  const geom::Unit& first = vehicle.units.front();
+  const std::string u(unit_symbol(units));
+  auto len = [&](double metres) { return fmt::format("{:.3f} {}", metres / to_m, u); };
+  std::string key, what;
+  double ctr = 0;
+  try {
+    if (cramp) {
+      key = "cramp_angle_deg";
+      const double c = t.number(key);
+      if (!(c > 0 && c < 90))
+        throw t.error(key, fmt::format("must be an angle in degrees with 0 < x < 90 (got {})", c));
+      ctr = geom::ctr_for_cramp_angle(first, geom::rad(c));
+      what = fmt::format("the inner front wheel's cramp angle {} deg (Ackermann)", c);
+    } else {
+      const Table c = t.table("turning_circle");
+      c.only({"kerb_to_kerb", "wall_to_wall"});
+      const bool kerb = c.has("kerb_to_kerb");
+      if (kerb == c.has("wall_to_wall"))
+        throw c.error("kerb_to_kerb", "give exactly one of `kerb_to_kerb` and `wall_to_wall`",
+                      "kerb to kerb: the outer front tyre's circle; wall to wall: the body's");
+      key = kerb ? "kerb_to_kerb" : "wall_to_wall";
+      const double d = c.length(key, to_m, limits::radius);
+      c.finish();
+      key = "turning_circle." + key;
+      ctr = kerb ? geom::ctr_for_kerb_to_kerb(first, d) : geom::ctr_for_wall_to_wall(first, d);
+      what = fmt::format("the {} turning circle {} (SAE J695 terms)",
+                         kerb ? "kerb-to-kerb" : "wall-to-wall", len(d));
+    }
+  } catch (const std::invalid_argument& e) {
+    throw t.error(key.rfind("turning_circle", 0) == 0 ? "turning_circle" : key, e.what(),
+                  "a published circle is measured at full lock; check the diameter and units");
+  }
+  notes.push_back(
+      fmt::format("design turn: CTR {} solved from {}; steering lock asin(L1 / CTR) = {:.2f} deg",
+                  len(ctr), what, geom::deg(std::asin(first.wheelbase / ctr))));
+  return ctr;
+}
+
+geom::DesignTurnSpec read_design_turn(const Table& t, double to_m, const geom::Vehicle& vehicle,
+                                      Units units, std::vector<std::string>& notes) {
+  t.only({"ctr", "outer_front_wheel_radius", "turning_circle", "cramp_angle_deg", "angle_deg",
+          "turn", "approach", "exit"});
   geom::DesignTurnSpec d;
   if (t.has("ctr")) d.ctr = t.length("ctr", to_m, limits::radius);
+  if (auto solved = read_turning_circle(t, to_m, vehicle, units, notes)) d.ctr = solved;
   if (t.has("outer_front_wheel_radius"))
     d.outer_wheel_radius = t.length("outer_front_wheel_radius", to_m, limits::radius);
   if (!d.ctr && !d.outer_wheel_radius)
-    throw t.error("ctr", "[design_turn] needs `ctr` or `outer_front_wheel_radius` (or both)",
+    throw t.error("ctr",
+                  "[design_turn] needs `ctr` or `outer_front_wheel_radius` (or both), "
+                  "`turning_circle` or `cramp_angle_deg`",
                   "give the published centreline turning radius and/or minimum design turning "
                   "radius; with both, the turn is built on the CTR");
   d.angle = geom::rad(t.has("angle_deg") ? t.in_range("angle_deg", 1e-9, 360.0) : 180.0);
@@ -160,7 +216,8 @@ void read_maneuver(const Table& root, double to_m, Units units, const VehicleFil
     notes = std::move(pf.notes);
   } else {
     const Table turn = root.table("design_turn");
-    const geom::DesignTurnSpec spec = read_design_turn(turn, to_m, vehicle.vehicle);
+    notes.clear();
+    const geom::DesignTurnSpec spec = read_design_turn(turn, to_m, vehicle.vehicle, units, notes);
     // Impossible radii, said in the file's units (geom speaks metres).
     const geom::Unit& first = vehicle.vehicle.units.front();
     const std::string u(unit_symbol(units));

@@ -34,6 +34,7 @@ set(OFFTRACK_GEOM_SOURCES
     theory/corner.cpp
     theory/euler_savary.cpp
     theory/euler_savary_point.cpp
+    theory/eu_annulus.cpp
     theory/steady.cpp
     theory/tractrix_curves.cpp
     theory/unit_bresse.cpp

@@ -98,6 +98,7 @@ SteadyState steered_steady_state(const Vehicle& vehicle, double radius) {
     }
     const Vec2 o = us->centre;
     out.axle_radii.push_back((o - Vec2(-u.wheelbase, 0.0)).norm());
+    out.centre.push_back(o + Vec2(u.wheelbase, 0.0));
     out.axle_steer.push_back(us->phi);
     if (j + 1 < vehicle.units.size()) {
       const double hx = u.hitch - u.wheelbase;
@@ -133,6 +134,7 @@ SteadyState steady_state(const Vehicle& vehicle, double radius) {
       return out;
     }
     out.axle_radii.push_back(std::sqrt(r2));
+    out.centre.emplace_back(0.0, out.axle_radii.back());
     if (j + 1 < vehicle.units.size()) {
       front2 = r2 + u.hitch * u.hitch;  // eq. (2)
       out.hitch_radii.push_back(std::sqrt(front2));

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "offtrack/geom/core/vec.hpp"
 #include "offtrack/geom/vehicle/vehicle.hpp"
 
 namespace offtrack::geom {
@@ -39,9 +40,12 @@ struct SteadyState {
   double radius = 0.0;              ///< lead-point radius R, metres
   std::vector<double> axle_radii;   ///< R_j, metres, one per unit (those computed before failure)
   std::vector<double> hitch_radii;  ///< radius of hitch j, metres, one per coupling (as computed)
-  std::vector<double> axle_steer;   ///< rolling angle phi_j of each unit's rear axle, radians (0:
-                                    ///< fixed; self: the castor's angle, free or at its lock)
-  double offtracking = 0.0;         ///< R - R_N, metres (valid only when feasible)
+  /// The turn centre O in each unit's frame (origin at its effective rear axle R_j, x forward, y
+  /// left), metres, for a LEFT turn (mirror y for a right one): (0, R_j) for a fixed axle.
+  std::vector<Vec2> centre;
+  std::vector<double> axle_steer;  ///< rolling angle phi_j of each unit's rear axle, radians (0:
+                                   ///< fixed; self: the castor's angle, free or at its lock)
+  double offtracking = 0.0;        ///< R - R_N, metres (valid only when feasible)
   bool feasible = true;
   std::optional<std::size_t> failing_unit;  ///< 0-based unit whose R_j^2 < 0
   std::string reason;

@@ -80,7 +80,7 @@ std::vector<double> oracle_rates(const Vehicle& v, const PathPoint& lead,
 
 }  // namespace
 
-TEST_CASE("geom.steered.zero_gain_reproduces_the_fixed_axle_bit_for_bit") {
+TEST_CASE("geom.steered_axle.zero_gain_reproduces_the_fixed_axle_bit_for_bit") {
   const Path p({{0, 0}, 0}, {make_straight(10), make_arc(15, pi / 2, true), make_straight(20)});
   SolveOptions o;
   const Vehicle fixed = sayers_table2();
@@ -103,7 +103,7 @@ TEST_CASE("geom.steered.zero_gain_reproduces_the_fixed_axle_bit_for_bit") {
   }
 }
 
-TEST_CASE("geom.steered.rear_steer_at_ratio_one_has_no_offtracking") {
+TEST_CASE("geom.steered_axle.rear_steer_at_ratio_one_has_no_offtracking") {
   // (S1) with r = 1: R sin(2 psi) = L cos(psi), sin psi = L / (2 R); the rear axle runs on the
   // front axle's circle.
   const double L = 6.0, R = 12.0;
@@ -120,7 +120,7 @@ TEST_CASE("geom.steered.rear_steer_at_ratio_one_has_no_offtracking") {
                     Catch::Contains("singular"));
 }
 
-TEST_CASE("geom.steered.each_mode_settles_at_its_steady_circle") {
+TEST_CASE("geom.steered_axle.each_mode_settles_at_its_steady_circle") {
   const double R = 70 * ft;
   struct Case {
     const char* what;
@@ -162,7 +162,7 @@ TEST_CASE("geom.steered.each_mode_settles_at_its_steady_circle") {
   CHECK(cmd.axle_radii[1] > fixed.axle_radii[1] + 0.5);  // command steering cuts offtracking
 }
 
-TEST_CASE("geom.steered.transient_matches_an_independent_fixed_step_integration") {
+TEST_CASE("geom.steered_axle.transient_matches_an_independent_fixed_step_integration") {
   // Tractor-semitrailer, command-steered trailer, and a rear-steered single unit, entering a
   // 90-degree arc straight: the solver against classical RK4 on oracle_rates (h = 1 mm).
   const double R = 15.0;
@@ -196,7 +196,7 @@ TEST_CASE("geom.steered.transient_matches_an_independent_fixed_step_integration"
   }
 }
 
-TEST_CASE("geom.steered.bad_axles_are_refused_with_the_reason") {
+TEST_CASE("geom.steered_axle.bad_axles_are_refused_with_the_reason") {
   const Vehicle t1 = sayers_table1();
   CHECK_THROWS_WITH(validate(with_steer(t1, 0, command_steer(0.2))),
                     Catch::Contains("first unit has none"));
@@ -211,7 +211,7 @@ TEST_CASE("geom.steered.bad_axles_are_refused_with_the_reason") {
   CHECK_NOTHROW(validate(with_steer(t1, 1, command_steer(0.49))));
 }
 
-TEST_CASE("geom.steered.sayers_and_exact_fall_back_to_adaptive_and_say_so") {
+TEST_CASE("geom.steered_axle.sayers_and_exact_fall_back_to_adaptive_and_say_so") {
   const Path p({{0, 0}, 0}, {make_arc(15, pi / 2, true)});
   SolveOptions o;
   o.method = Method::sayers;

@@ -345,35 +345,22 @@ int run_test(const VehicleOptions& o) {
     w.finish();
   } else {
     auto len = [&](double m) { return fixed(m / to_m, table_length_digits) + " " + u; };
-    os << fmt::format("{}
-                      test
-                      : {}({})result
-                      : {} ", vf.vehicle.name, o.test, kAnnulusSource,
-                            r.pass
-                            ? "PASS"
-                            : "FAIL");
+    os << fmt::format("{}\ntest: {} ({})\nresult: {}\n", vf.vehicle.name, o.test, kAnnulusSource,
+                      r.pass ? "PASS" : "FAIL");
     if (r.outer_radius > 0) {
-      os << fmt::format(
-          "outer radius: {} (limit {}, {}), set by unit {} ({})
-          ",
-          len(r.outer_radius),
-          len(test.outer_limit), "margin " + len(test.outer_limit - r.outer_radius),
-          r.outer_unit + 1, unit_name(r.outer_unit));
-      os << fmt::format(
-          "inner radius: {} (limit {}, margin {}), set by unit {} ({})
-          ",
-          len(r.inner_radius),
-          len(test.inner_limit), len(r.inner_radius - test.inner_limit), r.inner_unit + 1,
-          unit_name(r.inner_unit));
-      os << fmt::format(
-          "front-axle centre radius: {}; steer {} deg
-          ", len(r.lead_radius),
-          fixed(geom::deg(r.steer), table_angle_digits));
+      os << fmt::format("outer radius: {} (limit {}, margin {}), set by unit {} ({})\n",
+                        len(r.outer_radius), len(test.outer_limit),
+                        len(test.outer_limit - r.outer_radius), r.outer_unit + 1,
+                        unit_name(r.outer_unit));
+      os << fmt::format("inner radius: {} (limit {}, margin {}), set by unit {} ({})\n",
+                        len(r.inner_radius), len(test.inner_limit),
+                        len(r.inner_radius - test.inner_limit), r.inner_unit + 1,
+                        unit_name(r.inner_unit));
+      os << fmt::format("front-axle centre radius: {}; steer {} deg\n", len(r.lead_radius),
+                        fixed(geom::deg(r.steer), table_angle_digits));
     }
-    if (!r.reason.empty()) os << fmt::format("why: {}
-", r.reason);
-    os << fmt::format("choices: {}
-", kAnnulusChoices);
+    if (!r.reason.empty()) os << fmt::format("why: {}\n", r.reason);
+    os << fmt::format("choices: {}\n", kAnnulusChoices);
   }
   out.commit();
   return !r.pass && o.strict ? exit_check_failed : exit_ok;

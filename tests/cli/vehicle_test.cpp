@@ -45,21 +45,25 @@ TEST_CASE("cli.vehicle.list_has_every_library_file_with_its_class") {
 
 TEST_CASE("cli.vehicle.show_gives_the_lock_and_the_steady_radii_at_it") {
   TempDir tmp;
-  const auto r = run(tmp, {"vehicle", "show", "wb-67", "--json"});
+  // SU-30: a single unit, lock asin(20 / CTR) derived from the published radii.
+  const auto r = run(tmp, {"vehicle", "show", "su-30", "--json"});
   INFO("stderr: " << r.err);
   REQUIRE(r.code == 0);
   const json j = json::parse(r.out);
-  CHECK(j["max_steer_deg"].get<double>() == Approx(28.40).margin(1e-12));
-  const double R = 19.5 / std::sin(28.40 * 3.14159265358979323846 / 180);  // ft
+  const auto vf = offtrack::io::read_vehicle(source_file("templates/vehicles/su-30.toml"));
+  const double lock = *vf.vehicle.units[0].max_steer;
+  CHECK(j["max_steer_deg"].get<double>() == Approx(lock * 180 / 3.14159265358979323846));
+  const double R = 20.0 / std::sin(lock);  // ft
   CHECK(j["radius_at_lock"].get<double>() == Approx(R).epsilon(1e-12));
-  const auto vf = offtrack::io::read_vehicle(source_file("templates/vehicles/wb-67.toml"));
-  const auto st = offtrack::geom::steady_state(vf.vehicle, R * ft);
-  REQUIRE(j["steady_axle_radii"].size() == 2);
-  CHECK(j["steady_axle_radii"][1].get<double>() == Approx(st.axle_radii[1] / ft).epsilon(1e-12));
+  REQUIRE(j["steady_axle_radii"].size() == 1);
+  CHECK(j["steady_axle_radii"][0].get<double>() == Approx(std::sqrt(R * R - 400)).epsilon(1e-12));
+  CHECK(j["class"] == "design");
+  // WB-67 at full lock: the semitrailer has no steady circle (Sayers' eq. (3) goes negative).
   const auto text = run(tmp, {"vehicle", "show", "wb-67", "--units", "m"});
   REQUIRE(text.code == 0);
   CHECK_THAT(text.out, Catch::Contains("steering lock: 28.40 deg") && Catch::Contains("edition:") &&
-                           Catch::Contains("class: design"));
+                           Catch::Contains("class: design") &&
+                           Catch::Contains("no steady state at full lock"));
 }
 
 TEST_CASE("cli.vehicle.unknown_name_is_bad_input_with_the_closest_name") {

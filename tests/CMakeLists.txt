@@ -67,7 +67,7 @@ offtrack_add_test_suite(validation
 offtrack_add_test_suite(cli
   SOURCES analyze_test.cpp bad_input_test.cpp bicycle_test.cpp corner_test.cpp curvature_test.cpp
           envelope_test.cpp plan_template_test.cpp plan_test.cpp render_test.cpp signals_test.cpp steady_test.cpp
-          trace_test.cpp vehicle_test.cpp
+          trace_test.cpp turning_circle_test.cpp vehicle_test.cpp
   LIBS offtrack::io offtrack::geom fmt::fmt)
 offtrack_add_test_suite(render
   SOURCES dxf_test.cpp far_arc_test.cpp layout_test.cpp math_text_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp

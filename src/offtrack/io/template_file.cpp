@@ -92,6 +92,16 @@ std::optional<double> read_turning_circle(const Table& t, double to_m, const geo
       key = kerb ? "kerb_to_kerb" : "wall_to_wall";
       const double d = c.length(key, to_m, limits::radius);
       c.finish();
+      // The smallest circle the unit allows, said in the file's units (geom speaks metres).
+      const double reach = std::max(std::abs(first.body_front_x()), std::abs(first.body_rear_x()));
+      const double smallest = kerb ? 2 * std::hypot(first.wheelbase, 0.5 * first.track)
+                                   : 2 * std::hypot(reach, 0.5 * first.width);
+      if (!first.steer.steered() && !(d > smallest))
+        throw c.error(key,
+                      fmt::format("a {} turning circle of {} is smaller than the vehicle allows: "
+                                  "it must exceed {}",
+                                  kerb ? "kerb-to-kerb" : "wall-to-wall", len(d), len(smallest)),
+                      "a published circle is a diameter, measured at full lock");
       key = "turning_circle." + key;
       ctr = kerb ? geom::ctr_for_kerb_to_kerb(first, d) : geom::ctr_for_wall_to_wall(first, d);
       what = fmt::format("the {} turning circle {} (SAE J695 terms)",

@@ -36,7 +36,7 @@ TEST_CASE("cli.turning_circle.kerb_to_kerb_solves_back_the_ctr") {
   const auto r = run(tmp, {"analyze", t});
   INFO("stderr: " << r.err);
   REQUIRE(r.code == 0);
-  CHECK_THAT(r.err, Catch::Contains("CTR 38.000 ft solved from the kerb-to-kerb turning circle"));
+  CHECK_THAT(r.out, Catch::Contains("CTR 38.000 ft solved from the kerb-to-kerb turning circle"));
   CHECK_THAT(r.out, Catch::Contains("centreline turning radius      38.000 ft"));
 }
 

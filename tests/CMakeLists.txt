@@ -52,10 +52,11 @@ endfunction()
 offtrack_add_test_suite(geom
   SOURCES bicycle_chain_test.cpp bicycle_constraints_test.cpp bicycle_pitch_test.cpp
           bicycle_quartic_test.cpp clearance_test.cpp convex_overlap_test.cpp corner_test.cpp
-          curvature_test.cpp plan_path_test.cpp rear_guide_test.cpp
+          curvature_test.cpp eu_annulus_test.cpp plan_path_test.cpp rear_guide_test.cpp
           design_turn_test.cpp euler_savary_test.cpp euler_savary_point_test.cpp events_test.cpp extreme_test.cpp jet_test.cpp metrics_test.cpp
           path_test.cpp steady_test.cpp swept_test.cpp tractrix_test.cpp translation_test.cpp
-          sayers_test.cpp unit_bresse_test.cpp work_test.cpp
+          sayers_test.cpp steered_axle_test.cpp turning_circle_test.cpp unit_bresse_test.cpp
+          work_test.cpp
   LIBS offtrack::geom fmt::fmt)
 offtrack_add_test_suite(io
   SOURCES atomic_file_test.cpp bicycle_params_file_test.cpp design_vehicles_test.cpp
@@ -67,7 +68,7 @@ offtrack_add_test_suite(validation
 offtrack_add_test_suite(cli
   SOURCES analyze_test.cpp bad_input_test.cpp bicycle_test.cpp corner_test.cpp curvature_test.cpp
           envelope_test.cpp plan_template_test.cpp plan_test.cpp render_test.cpp signals_test.cpp steady_test.cpp
-          trace_test.cpp
+          trace_test.cpp turning_circle_test.cpp vehicle_test.cpp
   LIBS offtrack::io offtrack::geom fmt::fmt)
 offtrack_add_test_suite(render
   SOURCES dxf_test.cpp far_arc_test.cpp layout_test.cpp math_text_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp
@@ -88,7 +89,8 @@ endif()
 add_executable(png_compare gallery/png_compare.cpp)
 target_link_libraries(png_compare PRIVATE PkgConfig::CAIRO offtrack_warnings)
 file(GLOB OFFTRACK_GALLERY_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml
-     ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml ${PROJECT_SOURCE_DIR}/templates/plan/*.toml)
+     ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml ${PROJECT_SOURCE_DIR}/templates/plan/*.toml
+     ${PROJECT_SOURCE_DIR}/templates/steered/*.toml)
 foreach(template ${OFFTRACK_GALLERY_TEMPLATES})
   get_filename_component(dir ${template} DIRECTORY)
   get_filename_component(group ${dir} NAME)

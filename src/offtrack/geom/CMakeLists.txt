@@ -8,6 +8,7 @@ set(OFFTRACK_GEOM_SOURCES
     bicycle/quartic.cpp
     core/fresnel.cpp
     path/design_turn.cpp
+    path/turning_circle.cpp
     path/path.cpp
     path/plan_path.cpp
     path/rear_guide.cpp
@@ -33,6 +34,7 @@ set(OFFTRACK_GEOM_SOURCES
     theory/corner.cpp
     theory/euler_savary.cpp
     theory/euler_savary_point.cpp
+    theory/eu_annulus.cpp
     theory/steady.cpp
     theory/tractrix_curves.cpp
     theory/unit_bresse.cpp

@@ -40,6 +40,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)  # LandXML alignments (io)
 find_package(nlohmann_json 3.10 REQUIRED)  # GeoJSON plans (io)
 
 include(GNUInstallDirs)

@@ -88,9 +88,9 @@ TEST_CASE("cli.plan_template.design_turn_placed_in_dxf", "[cli]") {
   tmp.write("check.py", R"(import sys, ezdxf
 doc = ezdxf.readfile(sys.argv[1])
 msp = doc.modelspace()
-assert any(e.dxf.layer == "plan-KERB" for e in msp), "no plan-KERB layer"
+assert any(e.dxf.layer == "C-TURN-PLAN-KERB" for e in msp), "no C-TURN-PLAN-KERB layer"
 xs, ys = [], []
-for e in msp.query("LWPOLYLINE[layer=='envelope']"):
+for e in msp.query("LWPOLYLINE[layer=='C-TURN-ENVELOPE']"):
     for x, y in e.get_points("xy"):
         xs.append(x); ys.append(y)
 assert xs, "no envelope"
@@ -142,20 +142,31 @@ doc = ezdxf.readfile(sys.argv[1])
 assert not doc.audit().has_errors
 names = {l.dxf.name for l in doc.layers}
 # One layer per path (the CTR path can be frozen), the plan's shown layers, the run, the conflict.
-for n in ("paths-lead_path", "paths-front_overhang_path", "paths-outer_front_wheel_path",
-          "paths-inner_rear_wheel_path", "plan-KERB", "plan-ISLAND", "run-2", "conflicts",
-          "clearance"):
+# The layer names follow the NCS pattern C-TURN-<NAME> (the default --dxf-layer-prefix).
+for n in ("C-TURN-PATHS-LEAD-PATH", "C-TURN-PATHS-FRONT-OVERHANG-PATH",
+          "C-TURN-PATHS-OUTER-FRONT-WHEEL-PATH", "C-TURN-PATHS-INNER-REAR-WHEEL-PATH",
+          "C-TURN-PLAN-KERB", "C-TURN-PLAN-ISLAND", "C-TURN-RUN-2", "C-TURN-CONFLICTS",
+          "C-TURN-CLEARANCE", "C-TURN-TITLE"):
     assert n in names, (n, sorted(names))
 msp = doc.modelspace()
-assert msp.query("LWPOLYLINE[layer=='paths-lead_path']"), "no CTR path"
+assert msp.query("LWPOLYLINE[layer=='C-TURN-PATHS-LEAD-PATH']"), "no CTR path"
+# Each path layer is styled as its path: a colour other than 7, a dash linetype that the file
+# defines, a lineweight; plotted. Its polylines draw ByLayer, so restyling the layer restyles them.
+ctr = doc.layers.get("C-TURN-PATHS-LEAD-PATH")
+assert ctr.dxf.color != 7 and ctr.dxf.lineweight > 0 and ctr.dxf.plot == 1, ctr.dxf.all_existing_dxf_attribs()
+assert ctr.dxf.linetype in doc.linetypes, ctr.dxf.linetype
+for e in msp.query("LWPOLYLINE[layer=='C-TURN-PATHS-LEAD-PATH']"):
+    assert e.dxf.color == 256 and e.dxf.lineweight == -1 and e.dxf.linetype.upper() == "BYLAYER", e.dxf.all_existing_dxf_attribs()
+for l in doc.layers:
+    assert l.dxf.linetype in doc.linetypes, (l.dxf.name, l.dxf.linetype)
 # The degree sign reads back as one: the angle marks say 0°, 30°, 60°, 90°.
-marks = sorted(e.plain_text() for e in msp.query("TEXT[layer=='labels']") if e.plain_text().endswith("\u00b0"))
+marks = sorted(e.plain_text() for e in msp.query("TEXT[layer=='C-TURN-LABELS']") if e.plain_text().endswith("\u00b0"))
 assert marks == ["0\u00b0", "30\u00b0", "60\u00b0", "90\u00b0"], marks
 # The conflict label.
-assert "4.38 m" in [e.plain_text() for e in msp.query("TEXT[layer=='labels']")]
+assert "4.38 m" in [e.plain_text() for e in msp.query("TEXT[layer=='C-TURN-LABELS']")]
 # Every drawn vehicle is a BLOCK inserted where it stands, its outline exactly as drawn.
-inserts = msp.query("INSERT[layer=='vehicles']")
-assert len(inserts) >= 2 and not msp.query("LWPOLYLINE[layer=='vehicles']"), len(inserts)
+inserts = msp.query("INSERT[layer=='C-TURN-VEHICLES']")
+assert len(inserts) >= 2 and not msp.query("LWPOLYLINE[layer=='C-TURN-VEHICLES']"), len(inserts)
 assert all(i.dxf.name.startswith("OT_VEHICLE_") for i in inserts)
 assert all(any(e.dxftype() == "LWPOLYLINE" for e in i.virtual_entities()) for i in inserts)
 print("ok")
@@ -189,6 +200,10 @@ for layer in ("KERB", "ISLAND", "CENTRELINE", "BAY", "BAY_PATH"):
     assert len(a) == len(b), (layer, len(a), len(b))
     for x, y in zip(a, b):
         assert all(abs(p[0] - q[0]) < 1e-9 and abs(p[1] - q[1]) < 1e-9 for p, q in zip(x, y)), (layer, x, y)
+# Each line once: the plan's own layers replace the sheet's flattened underlay copies of them.
+names = {l.dxf.name for l in out.layers}
+assert "C-TURN-PLAN-KERB" not in names and "C-TURN-PLAN-ISLAND" not in names, sorted(names)
+assert "C-TURN-ENVELOPE" in names, sorted(names)
 print("ok")
 )");
   const std::string cmd = py + " " + shell_quote(tmp.path("check.py")) + " " +

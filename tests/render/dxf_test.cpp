@@ -114,8 +114,12 @@ pts = list(lead[0].get_points('xy'))
 want = [(3, 7), (13, 7), (13.5, -2.25)]
 assert len(pts) == 3 and all(near(p[0], w[0]) and near(p[1], w[1]) for p, w in zip(pts, want)), pts
 assert not lead[0].closed and lead[1].closed
-assert lead[0].dxf.linetype == 'OT_lead_path', lead[0].dxf.linetype
-assert lead[0].dxf.lineweight == 18, lead[0].dxf.lineweight
+# The layer carries its first stroked role's look; that role's entities draw ByLayer.
+paths = doc.layers.get('paths')
+assert paths.dxf.linetype == 'OT_lead_path', paths.dxf.linetype
+assert paths.dxf.lineweight == 18 and paths.dxf.plot == 1, paths.dxf.lineweight
+assert lead[0].dxf.linetype == 'BYLAYER' and lead[0].dxf.lineweight == -1, lead[0].dxf.linetype
+assert lead[0].dxf.color == 256, lead[0].dxf.color
 c = on('marks', 'CIRCLE')
 assert len(c) == 1 and near(c[0].dxf.radius, 2.5) and near(c[0].dxf.center.x, -4), c
 a = on('marks', 'ARC')
@@ -263,6 +267,49 @@ TEST_CASE("render.dxf.aci_palette_matches_ezdxf") {
     INFO("ACI " << i);
     CHECK(offtrack::render::detail::nearest_aci(rgb) == static_cast<int>(want));
   }
+}
+
+TEST_CASE("render.dxf.layer_table_ncs_names_and_bylayer") {
+  // With a prefix, layer names follow the NCS pattern; each layer has the look of its role
+  // (colour, dash linetype defined in the file, lineweight, plotted) and entities of that role
+  // are ByLayer in all three, while an item of another role on the same layer keeps its own.
+  TempDir dir("dxf-ncs");
+  const Scene scene = known_scene();
+  const PageSetup page = a4();
+  const Style style = style_named("aashto");
+  RenderOptions opt;
+  opt.dxf.layer_prefix = "C-TURN-";
+  opt.dxf.split_by_role = {"paths"};
+  const std::string path = dir.file("ncs.dxf");
+  render_file(scene, style, page,
+              place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::dxf,
+              path, opt);
+  const RoleStyle& lead = style.role("lead_path");
+  const int lead_aci = offtrack::render::detail::nearest_aci(lead.stroke);
+  const int lead_lw = offtrack::render::detail::dxf_lineweight(lead.line_width_mm);
+  CHECK(check_dxf(path, "lead_aci, lead_lw = " + std::to_string(lead_aci) + ", " +
+                            std::to_string(lead_lw) + R"(
+names = [l.dxf.name for l in doc.layers]
+for n in ('C-TURN-PATHS-LEAD-PATH', 'C-TURN-PATHS-CURVE', 'C-TURN-MARKS', 'C-TURN-MY-LAYER-1',
+          'C-TURN-NOTES', 'C-TURN-TITLE'):
+    assert n in names, (n, names)
+for l in doc.layers:
+    assert l.dxf.linetype in doc.linetypes, (l.dxf.name, l.dxf.linetype)
+    assert l.dxf.plot == 1, l.dxf.name
+ctr = doc.layers.get('C-TURN-PATHS-LEAD-PATH')
+assert ctr.dxf.color == lead_aci and ctr.dxf.lineweight == lead_lw, (ctr.dxf.color, ctr.dxf.lineweight)
+assert ctr.dxf.linetype == 'OT_lead_path' and len(doc.linetypes.get('OT_lead_path').pattern_tags.tags) > 0
+e = on('C-TURN-PATHS-LEAD-PATH', 'LWPOLYLINE')
+assert len(e) == 1 and e[0].dxf.color == 256 and e[0].dxf.lineweight == -1 and e[0].dxf.linetype == 'BYLAYER'
+# The marks layer takes its first item's look (the turn centre): that circle is ByLayer.
+c = on('C-TURN-MARKS', 'CIRCLE')
+assert len(c) == 1 and c[0].dxf.color == 256 and c[0].dxf.lineweight == -1, c[0].dxf.all_existing_dxf_attribs()
+)") == 0);
+  CHECK_THROWS_AS(check_dxf_layer_prefix("C:TURN", "--dxf-layer-prefix"), offtrack::InputError);
+  CHECK_THROWS_AS(check_dxf_layer_prefix("C TURN", "--dxf-layer-prefix"), offtrack::InputError);
+  CHECK_THROWS_AS(check_dxf_layer_prefix(std::string(65, 'C'), "k"), offtrack::InputError);
+  CHECK_NOTHROW(check_dxf_layer_prefix("C-TURN-", "k"));
+  CHECK_NOTHROW(check_dxf_layer_prefix("", "k"));
 }
 
 TEST_CASE("render.dxf.layer_names_stay_unique") {

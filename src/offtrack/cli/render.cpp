@@ -45,7 +45,8 @@ struct RenderArgs {
   bool fit = false, strict = false, quiet = false;
   LayerArgs layers;
   PlanArgs plan;
-  bool plan_layers = false;  ///< DXF: pass the plan's own layers through
+  bool plan_layers = false;                  ///< DXF: pass the plan's own layers through
+  std::string dxf_layer_prefix = "C-TURN-";  ///< DXF: NCS layer names ("" = the plain names)
 };
 
 // `--set KEY=VALUE` for the title block's fields (io::kTitleFields).
@@ -109,6 +110,7 @@ int run(const RenderArgs& a) {
                        "choose another output file");
   }
   const render::Format format = render::format_for_path(output, "-o");
+  render::check_dxf_layer_prefix(a.dxf_layer_prefix, "--dxf-layer-prefix");
   const std::string style_path =
       compose::sheet_style_path(t, option_value(a.style, "--style"), data_path("styles"));
   const render::Style style = compose::read_style(style_path);
@@ -147,6 +149,7 @@ int run(const RenderArgs& a) {
   ro.dpi = a.dpi;
   ro.creator = fmt::format("offtrack {}", OFFTRACK_VERSION);
   ro.date_epoch = io::source_date_epoch();
+  ro.dxf.layer_prefix = a.dxf_layer_prefix;
   if (apply_layer_options(a.layers, sheet.scene, style, sheet.page, sheet.placement, ro))
     return exit_ok;
   const std::string bytes =
@@ -208,6 +211,10 @@ Command add_render(CLI::App& parent) {
   add_plan_options(app, args->plan, false);
   app->add_flag("--plan-layers", args->plan_layers,
                 "DXF: copy the plan's own layers into the drawing (as [plan] pass_through = true)");
+  app->add_option("--dxf-layer-prefix", args->dxf_layer_prefix,
+                  "DXF: layer names PREFIX + NAME in capitals, the US National CAD Standard's "
+                  "discipline-major-minor pattern (default C-TURN-: C-TURN-PATHS-LEAD-PATH); "
+                  "\"\" for the plain names (paths-lead_path)");
   return {app, [args] { return run(*args); }};
 }
 

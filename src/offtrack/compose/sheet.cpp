@@ -219,9 +219,8 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   for (const RunResult& r : runs)
     in.runs.push_back(SheetRun{r.name, r.style, &r.trajectory, &r.swept, &r.metrics,
                                choices.plan ? &r.check : nullptr, r.origin - t.origin});
-  std::vector<render::DxfBlock> blocks;
-  in.blocks = &blocks;
-  render::Scene scene = template_drawing(in, style);
+  TemplateDrawing drawing_result = template_drawing(in, style);
+  render::Scene& scene = drawing_result.scene;
 
   render::Box box = render::world_bounds(scene);
   if (check.active && !check.show.empty() && !box.empty) {
@@ -249,20 +248,24 @@ Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
   add_sheet_furniture(scene, in, page, placement, style);
 
   render::RenderOptions ro;
-  ro.units = t.units;                 // DXF model space in the sheet's units
-  ro.dxf_blocks = std::move(blocks);  // each drawn vehicle a BLOCK, inserted where it stands
-  ro.dxf_split_by_role = {"paths"};   // each path on its own DXF layer (the CTR path can be frozen)
+  ro.units = t.units;                                // DXF model space in the sheet's units
+  ro.dxf.blocks = std::move(drawing_result.blocks);  // each drawn vehicle a BLOCK where it stands
+  ro.dxf.split_by_role = {"paths"};  // each path on its own DXF layer (the CTR path can be frozen)
   if (check.active) {
     // A sheet on a plan: its DXF in the plan's unit when that is metres or feet, so it drops onto
     // the plan; with pass_through, the plan's own line work too.
     if (check.plan.units == "m") ro.units = Units::m;
     if (check.plan.units == "ft") ro.units = Units::ft;
-    if (check.pass_through)
+    if (check.pass_through) {
       for (const io::PlanShape& s : check.plan.shapes) {
         render::DxfPassThrough p{s.layer, {}, s.bulges, s.closed};
         for (const geom::Vec2& q : s.points) p.points.push_back(check.plan.origin + q);
-        ro.dxf_pass_through.push_back(std::move(p));
+        ro.dxf.pass_through.push_back(std::move(p));
       }
+      // The underlay's flattened copies of the same lines would draw the plan twice.
+      for (const std::string& name : check.show)
+        ro.dxf.replaced_by_pass_through.push_back(plan_layer_name(name));
+    }
   }
   ro.title = t.title;
   ro.subject = in.maneuver;

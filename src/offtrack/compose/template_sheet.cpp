@@ -147,8 +147,10 @@ std::string format_length(double metres, Units units) {
   return units == Units::ft ? fmt::format("{:.1f} ft", v) : fmt::format("{:.2f} m", v);
 }
 
-Scene template_drawing(const SheetInput& in, const Style& style) {
-  Scene scene;
+TemplateDrawing template_drawing(const SheetInput& in, const Style& style) {
+  TemplateDrawing out;
+  Scene& scene = out.scene;
+  std::vector<DxfBlock>& blocks = out.blocks;
   // Layer order is draw order: grid, envelope, paths, vehicles, radii on top.
   scene.layer("grid");
   Layer& env = scene.layer("envelope");
@@ -176,26 +178,23 @@ Scene template_drawing(const SheetInput& in, const Style& style) {
     const std::size_t first = vehicles.items.size();
     const geom::VehicleState state = in.trajectory->at(s);
     add_vehicle_outline(vehicles, in.trajectory->vehicle(), state);
-    if (in.blocks)
-      in.blocks->push_back(DxfBlock{fmt::format("OT_VEHICLE_{}", in.blocks->size() + 1), "vehicles",
-                                    first, vehicles.items.size() - first, state.front[0],
-                                    state.theta[0]});
+    blocks.push_back(DxfBlock{fmt::format("OT_VEHICLE_{}", blocks.size() + 1), "vehicles", first,
+                              vehicles.items.size() - first, state.front[0], state.theta[0]});
   }
 
   add_radii(scene, in);
   if (!in.runs.empty()) add_runs(scene, in.runs);
   if (in.plan) {
-    if (in.blocks)
-      for (DxfBlock& b : *in.blocks) {
-        b.insert = in.plan->to_plan(b.insert);
-        b.rotation += in.plan->to_plan.rotation;
-      }
+    for (DxfBlock& b : blocks) {
+      b.insert = in.plan->to_plan(b.insert);
+      b.rotation += in.plan->to_plan.rotation;
+    }
     move_to_plan(scene, in.plan->to_plan);
     add_plan_results(scene, *in.plan, in.units);
   }
   Box box = world_bounds(scene);
   add_grid(scene, style, box);
-  return scene;
+  return out;
 }
 
 PageSetup drawing_page(const PageSetup& page) {

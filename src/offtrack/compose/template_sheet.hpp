@@ -45,13 +45,19 @@ struct SheetInput {
   std::string version;              ///< the tool's version, for the title block
   const PlanCheck* plan = nullptr;  ///< a base plan and its conflicts, or a clearance alone
   std::vector<SheetRun> runs;       ///< the further runs ([[run]]), drawn after the vehicles
-  /// Output: each drawn vehicle outline as a DXF block (layer "vehicles"), inserted at the lead
-  /// point turned by the first unit's heading; in the drawing's final coordinates.
-  std::vector<render::DxfBlock>* blocks = nullptr;
 };
 
-/// The world-space part of the sheet (metres).
-render::Scene template_drawing(const SheetInput& input, const render::Style& style);
+/// What template_drawing() draws: the scene and, as a result beside it, where its vehicles are.
+struct TemplateDrawing {
+  render::Scene scene;  ///< the world-space part of the sheet (metres)
+  /// Each drawn vehicle outline as a DXF block (layer "vehicles"), inserted at the lead point
+  /// turned by the first unit's heading; in the drawing's final coordinates (on a plan: the
+  /// plan's). For the DXF writer (RenderOptions::dxf_blocks); the other formats ignore it.
+  std::vector<render::DxfBlock> blocks;
+};
+
+/// The world-space part of the sheet (metres) and its vehicle blocks.
+TemplateDrawing template_drawing(const SheetInput& input, const render::Style& style);
 
 /// Width of the furniture column on the right of the drawable area, mm.
 inline constexpr double kColumnWidthMm = 78;

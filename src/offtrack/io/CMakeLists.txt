@@ -9,6 +9,7 @@ set(OFFTRACK_IO_SOURCES
     geojson_writer.cpp
     input_file.cpp
     json_writer.cpp
+    landxml_reader.cpp
     limits.cpp
     path_file.cpp
     plan.cpp
@@ -26,7 +27,7 @@ set_target_properties(offtrack_io PROPERTIES EXPORT_NAME io)
 offtrack_library_includes(offtrack_io)
 # toml++ stays behind io's headers (toml_reader.hpp forward-declares toml::table and node).
 target_link_libraries(offtrack_io PUBLIC offtrack::base offtrack::geom
-                                  PRIVATE fmt::fmt PkgConfig::TOMLPP PkgConfig::DXFLIB
+                                  PRIVATE fmt::fmt PkgConfig::TOMLPP PkgConfig::DXFLIB PkgConfig::PUGIXML
                                           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                                           $<BUILD_INTERFACE:offtrack_warnings>)
 offtrack_precompile(offtrack_io <fmt/format.h> <Eigen/Core> <string> <string_view> <vector>)

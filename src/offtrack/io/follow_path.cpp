@@ -8,6 +8,7 @@
 
 #include "offtrack/geom/path/plan_path.hpp"
 #include "offtrack/geom/path/rear_guide.hpp"
+#include "offtrack/io/landxml_reader.hpp"
 #include "offtrack/io/plan.hpp"
 
 namespace offtrack::io {
@@ -25,13 +26,45 @@ std::string xy(const geom::Vec2& p, const geom::Vec2& origin, double to_unit) {
                      (origin.y() + p.y()) / to_unit);
 }
 
+/// `p` driven the other way: from its end, facing back along it; each segment in reverse order
+/// with its curvatures swapped and negated (a left turn one way is a right turn the other).
+geom::Path reversed(const geom::Path& p) {
+  std::vector<geom::Segment> segs;
+  for (std::size_t i = p.size(); i-- > 0;) {
+    geom::Segment g = p.segment(i);
+    const double k0 = g.kappa_from;
+    g.kappa_from = -g.kappa_to;
+    g.kappa_to = -k0;
+    segs.push_back(g);
+  }
+  const geom::Pose& end = p.segment_start_pose(p.size());
+  return geom::Path(geom::Pose{end.position, end.heading + geom::pi}, std::move(segs));
+}
+
 }  // namespace
 
 void resolve(PathFile& pf, const VehicleFile& vf, const std::string& path_file) {
   const geom::Vehicle& v = vf.vehicle;
   const geom::Unit& lead = v.units.front();
   const double to_unit = metres_per(pf.units);
-  if (pf.follow) {
+  if (pf.follow && !pf.follow->alignment.empty()) {
+    // A LandXML alignment: the path is its exact elements; no corners to round.
+    const FollowSpec& f = *pf.follow;
+    const Alignment a = read_landxml_alignment({relative_to(path_file, f.file), f.alignment,
+                                                f.from_station, f.to_station, f.where, f.key});
+    pf.origin = a.origin;
+    pf.path = f.reverse ? reversed(a.path) : a.path;
+    pf.notes.push_back(fmt::format("path: alignment '{}' of {}, stations {:.3f} to {:.3f}{}",
+                                   a.name, f.file, a.start_station / a.metres_per_unit,
+                                   (a.start_station + a.path.length()) / a.metres_per_unit,
+                                   f.reverse ? ", driven backward" : ""));
+    if (pf.speed && vf.steer_rate) {
+      std::vector<geom::Segment> segs;
+      for (std::size_t i = 0; i < pf.path.size(); ++i) segs.push_back(pf.path.segment(i));
+      const geom::Transition t{*pf.speed, *vf.steer_rate, lead.wheelbase, pf.guide == "rear"};
+      pf.path = geom::Path(pf.path.start(), geom::with_transitions(segs, t, pf.notes));
+    }
+  } else if (pf.follow) {
     const FollowSpec& f = *pf.follow;
     std::vector<geom::PolylinePart> parts;
     std::vector<std::string> names;  // per part: "entity HANDLE on layer L"

@@ -88,7 +88,24 @@ FollowSpec read_follow(const Table& seg, double to_m) {
   f.where = seg.location("follow");
   f.key = seg.path_of("follow");
   const Table t = seg.table("follow");
-  t.only({"file", "layer", "units", "points", "bulges"});
+  t.only({"file", "layer", "units", "points", "bulges", "alignment", "from_station", "to_station"});
+  if (t.has("alignment")) {
+    // A LandXML alignment: exact lines, arcs and clothoids; its unit and stations are the file's.
+    for (const char* other : {"layer", "units", "points", "bulges"})
+      if (t.has(other))
+        throw t.error(other, fmt::format("'{}' does not go with an alignment", other),
+                      "an alignment brings its own geometry and unit (<Units> in the file)");
+    f.file = t.string("file");
+    f.alignment = t.string("alignment");
+    f.from_station = t.optional_number("from_station");
+    f.to_station = t.optional_number("to_station");
+    t.finish();
+    return f;
+  }
+  for (const char* station : {"from_station", "to_station"})
+    if (t.has(station))
+      throw t.error(station, "a station range needs an alignment",
+                    "follow = { file = \"road.xml\", alignment = \"NAME\", ... }");
   if (t.has("points")) {
     if (t.has("file"))
       throw t.error("file", "give either a plan file and layer, or inline points", "not both");

@@ -29,7 +29,9 @@
 
 #include "offtrack/base/units.hpp"
 
-namespace offtrack::render::detail {
+namespace offtrack::render {
+
+namespace detail {
 
 namespace {
 
@@ -350,12 +352,39 @@ struct DrawingUnits {
   }
 };
 
+/// A DXF layer's own colour, linetype and lineweight: what its ByLayer entities show.
+struct LayerLook {
+  int aci = 7;
+  int rgb = -1;  ///< group 420 true colour, or -1
+  std::string linetype = "CONTINUOUS";
+  int lineweight = -3;  ///< hundredths of a mm; -3: the CAD default
+};
+
+struct DxfLayer {
+  std::string name;
+  LayerLook look;
+};
+
+/// The look of a layer drawn in `role`: its stroke (else fill, else text) colour, its dash
+/// linetype and its line width.
+LayerLook look_of(const RoleStyle& s, const std::string& role, double per_mm) {
+  LayerLook l;
+  const Rgba& c = s.stroke.visible()              ? s.stroke
+                  : (s.fill && s.fill->visible()) ? *s.fill
+                                                  : s.text_colour;
+  l.aci = nearest_aci(c);
+  l.rgb = true_colour(c);
+  if (s.stroke.visible() && !dash_pattern(s, per_mm).empty()) l.linetype = linetype_name(role);
+  l.lineweight = dxf_lineweight(s.line_width_mm);
+  return l;
+}
+
 class DxfPainter {
  public:
   DxfPainter(DL_Dxf& dxf, StringWriter& dw, const Style& style, const DrawingUnits& u)
       : dxf_(dxf), dw_(dw), style_(style), u_(u) {}
 
-  void draw(const LaidItem& item, const std::string& layer) {
+  void draw(const LaidItem& item, const DxfLayer& layer) {
     role_ = &item.role;
     s_ = &style_.role(item.role);
     layer_ = &layer;
@@ -363,7 +392,7 @@ class DxfPainter {
   }
 
   /// One line of text at a drawing-units anchor, for the title layer.
-  void note(const std::string& layer, const std::string& role, const Vec2& at,
+  void note(const DxfLayer& layer, const std::string& role, const Vec2& at,
             const std::string& text) {
     role_ = &role;
     s_ = &style_.role(role);
@@ -465,8 +494,15 @@ class DxfPainter {
   }
 
  private:
+  /// An entity's attributes, each ByLayer where it equals the layer's own (colour 256,
+  /// lineweight -1, linetype BYLAYER), so restyling the layer restyles the entity.
   DL_Attributes attributes(const Rgba& c, int lineweight, const std::string& linetype) const {
-    return DL_Attributes(*layer_, nearest_aci(c), true_colour(c), lineweight, linetype);
+    const LayerLook& l = layer_->look;
+    const int aci = nearest_aci(c), rgb = true_colour(c);
+    const bool same = aci == l.aci && rgb == l.rgb;
+    return DL_Attributes(layer_->name, same ? 256 : aci, same ? -1 : rgb,
+                         lineweight == l.lineweight ? -1 : lineweight,
+                         linetype == l.linetype ? std::string("BYLAYER") : linetype);
   }
 
   /// The role's line: colour, lineweight and (unless `solid`) its dash linetype.
@@ -603,7 +639,7 @@ class DxfPainter {
   DrawingUnits u_;
   const std::string* role_ = nullptr;
   const RoleStyle* s_ = nullptr;
-  const std::string* layer_ = nullptr;
+  const DxfLayer* layer_ = nullptr;
 };
 
 // ---- sections ---------------------------------------------------------------------------------
@@ -717,6 +753,316 @@ struct LinetypeDef {
   std::vector<double> pattern;
 };
 
+// ---- planning: names, layers, linetypes, blocks, notes ----------------------------------------
+
+bool ncs_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-';
+}
+
+/// A scene layer's DXF name: as given (dxf_name), or after a prefix in the NCS manner: capitals,
+/// every other character '-' ("paths-lead_path" -> "C-TURN-PATHS-LEAD-PATH").
+std::string layer_name(const std::string& scene_name, const std::string& prefix) {
+  if (prefix.empty()) return dxf_name(scene_name);
+  std::string out = prefix;
+  for (char c : upper(scene_name)) out += ncs_char(c) ? c : '-';
+  return out;
+}
+
+/// The DXF layers of a drawing and which one each laid item goes to.
+struct LayerPlan {
+  std::vector<DxfLayer> table;  ///< every layer but "0", in table order
+  /// Per scene layer, per item: its index in `table`; empty for a layer not written (paper
+  /// layers, layers replaced by the pass-through).
+  std::vector<std::vector<std::size_t>> item_layer;
+  std::vector<std::size_t> pass_layer;  ///< per passed-through shape: its index in `table`
+  std::size_t title = 0;                ///< the notes' layer
+  std::vector<LinetypeDef> linetypes;   ///< one per dashed role, in order of first use
+};
+
+/// The look of a whole scene layer: that of its first item with a visible stroke, else its first.
+LayerLook layer_look(const LaidLayer& l, const Style& style, double per_mm) {
+  const LaidItem* pick = l.items.empty() ? nullptr : &l.items.front();
+  for (const LaidItem& it : l.items)
+    if (style.role(it.role).stroke.visible()) {
+      pick = &it;
+      break;
+    }
+  return pick ? look_of(style.role(pick->role), pick->role, per_mm) : LayerLook{};
+}
+
+LayerPlan plan_layers(const Layout& scene, const Style& style, const DxfOptions& dxf,
+                      double per_mm) {
+  LayerPlan plan;
+  NameSet names;
+  std::vector<DxfLayer> own;  // the scene's layers, in scene order
+  plan.item_layer.resize(scene.layers.size());
+  const auto& replaced = dxf.replaced_by_pass_through;
+  const auto& split = dxf.split_by_role;
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    const LaidLayer& l = scene.layers[i];
+    if (l.space != Space::world) continue;
+    if (std::find(replaced.begin(), replaced.end(), l.name) != replaced.end()) continue;
+    const bool by_role = std::find(split.begin(), split.end(), l.name) != split.end();
+    std::vector<std::pair<std::string, std::size_t>> by_role_index;  // role, index in `own`
+    std::size_t whole = own.size();
+    if (!by_role)
+      own.push_back(
+          {names.claim(layer_name(l.name, dxf.layer_prefix)), layer_look(l, style, per_mm)});
+    for (const LaidItem& it : l.items) {
+      std::size_t at = whole;
+      if (by_role) {
+        auto known = std::find_if(by_role_index.begin(), by_role_index.end(),
+                                  [&](const auto& p) { return p.first == it.role; });
+        if (known == by_role_index.end()) {
+          own.push_back({names.claim(layer_name(l.name + "-" + it.role, dxf.layer_prefix)),
+                         look_of(style.role(it.role), it.role, per_mm)});
+          by_role_index.emplace_back(it.role, own.size() - 1);
+          known = std::prev(by_role_index.end());
+        }
+        at = known->second;
+      }
+      plan.item_layer[i].push_back(at);
+      const RoleStyle& s = style.role(it.role);
+      if (!s.stroke.visible()) continue;
+      if (std::any_of(plan.linetypes.begin(), plan.linetypes.end(),
+                      [&](const LinetypeDef& d) { return d.role == it.role; }))
+        continue;
+      std::vector<double> pattern = dash_pattern(s, per_mm);
+      if (!pattern.empty()) plan.linetypes.push_back({linetype_name(it.role), it.role, pattern});
+    }
+  }
+  // Passed-through line work keeps its own layer names (made unique like the others), drawn
+  // first; its layers are colour 7, CONTINUOUS, default lineweight.
+  std::vector<std::pair<std::string, std::size_t>> seen;  // given name, index in table
+  for (const DxfPassThrough& p : dxf.pass_through) {
+    auto known =
+        std::find_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first == p.layer; });
+    if (known == seen.end()) {
+      plan.table.push_back({names.claim(dxf_name(p.layer)), LayerLook{}});
+      seen.emplace_back(p.layer, plan.table.size() - 1);
+      known = std::prev(seen.end());
+    }
+    plan.pass_layer.push_back(known->second);
+  }
+  const std::size_t offset = plan.table.size();
+  for (DxfLayer& l : own) plan.table.push_back(std::move(l));
+  for (auto& items : plan.item_layer)
+    for (std::size_t& k : items) k += offset;
+  const std::string title_role = "title_text";
+  plan.table.push_back({names.claim(layer_name("title", dxf.layer_prefix)),
+                        look_of(style.role(title_role), title_role, per_mm)});
+  plan.title = plan.table.size() - 1;
+  return plan;
+}
+
+/// A block the drawing writes: which scene layer its items are on, and its unique name.
+struct PlannedBlock {
+  const DxfBlock* block;
+  std::size_t layer;
+  std::string name;
+};
+
+struct BlockPlan {
+  std::vector<PlannedBlock> blocks;
+  std::vector<std::vector<int>> block_of;  ///< per scene layer, per laid item: block or -1
+};
+
+/// The usable blocks: each on a written world layer laid out item for item as in the source
+/// scene, only polylines and polygons in its range, no item in two blocks.
+BlockPlan plan_blocks(const Layout& scene, const Scene& source, const LayerPlan& layers,
+                      const std::vector<DxfBlock>& wanted) {
+  BlockPlan plan;
+  plan.block_of.resize(scene.layers.size());
+  NameSet block_names;
+  for (const DxfBlock& b : wanted) {
+    std::size_t li = scene.layers.size();
+    for (std::size_t i = 0; i < scene.layers.size(); ++i)
+      if (scene.layers[i].name == b.layer && scene.layers[i].space == Space::world) li = i;
+    const Layer* src = source.find(b.layer);
+    if (li == scene.layers.size() || !src || b.count == 0 || layers.item_layer[li].empty())
+      continue;
+    const auto& items = scene.layers[li].items;
+    if (items.size() != src->items.size() || b.first + b.count > items.size()) continue;
+    bool plain = true;
+    for (std::size_t k = b.first; k < b.first + b.count; ++k)
+      plain = plain && (std::holds_alternative<Polyline>(items[k].shape) ||
+                        std::holds_alternative<Polygon>(items[k].shape));
+    if (!plain) continue;
+    auto& of = plan.block_of[li];
+    if (of.empty()) of.assign(items.size(), -1);
+    bool free = true;
+    for (std::size_t k = b.first; k < b.first + b.count; ++k) free = free && of[k] < 0;
+    if (!free) continue;
+    for (std::size_t k = b.first; k < b.first + b.count; ++k)
+      of[k] = static_cast<int>(plan.blocks.size());
+    plan.blocks.push_back({&b, li, block_names.claim(dxf_name(b.name))});
+  }
+  return plan;
+}
+
+/// A laid item moved into a block's local frame (insert point at the origin, unrotated).
+LaidItem local_item(const DxfBlock& b, LaidItem item) {
+  const double c = std::cos(b.rotation), s = std::sin(b.rotation);
+  const auto to_local = [&](const Vec2& p) {
+    const Vec2 d = p - b.insert;
+    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  if (auto* pl = std::get_if<Polyline>(&item.shape))
+    for (Vec2& p : pl->points) p = to_local(p);
+  if (auto* pg = std::get_if<Polygon>(&item.shape))
+    for (Ring& r : pg->rings)
+      for (Vec2& p : r) p = to_local(p);
+  return item;
+}
+
+struct Note {
+  std::string role, text;
+  Vec2 at;  ///< drawing units
+};
+
+/// The notes on the title layer, one line each below the drawing's extent `ext` (drawing
+/// units), which grows to hold them.
+std::vector<Note> plan_notes(const RenderOptions& options, const Style& style,
+                             const Placement& placement, double per_mm, Box& ext) {
+  std::vector<Note> notes;
+  if (!options.title.empty()) notes.push_back({"title_text", options.title, {}});
+  if (!options.subject.empty()) notes.push_back({"legend", options.subject, {}});
+  notes.push_back(
+      {"legend",
+       fmt::format("Model space in {}; text, arrowheads and dashes sized for {}",
+                   options.units == Units::ft ? "feet" : "metres", placement.scale.label()),
+       {}});
+  const Vec2 corner = ext.empty ? Vec2(0, 0) : ext.min;
+  double y = corner.y() - 8 * per_mm;
+  for (Note& n : notes) {
+    const double em = style.role(n.role).font_size_pt * mm_per_pt * per_mm;
+    y -= cap_per_em * em;
+    n.at = Vec2(corner.x(), y);
+    ext.extend(n.at);
+    y -= 0.8 * em;
+  }
+  return notes;
+}
+
+// ---- writing: tables, blocks, entities --------------------------------------------------------
+
+/// A layer table record: colour, true colour, linetype, plot flag (1: plotted) and lineweight.
+void write_layer(StringWriter& dw, const DxfLayer& l) {
+  if (l.name == "0")
+    dw.tableLayerEntry(0x10);
+  else
+    dw.tableLayerEntry();
+  dw.dxfString(2, l.name);
+  dw.dxfInt(70, 0);
+  dw.dxfInt(62, l.look.aci);
+  if (l.look.rgb >= 0) dw.dxfInt(420, l.look.rgb);
+  dw.dxfString(6, l.look.linetype);
+  dw.dxfInt(290, 1);
+  dw.dxfInt(370, l.look.lineweight);
+  dw.dxfHex(390, 0xF);  // the "Normal" plot style (dxflib's OBJECTS section)
+}
+
+void write_tables(DL_Dxf& dxf, StringWriter& dw, const LayerPlan& layers, const BlockPlan& blocks,
+                  const Box& ext, const PageSetup& page, const Style& style, double per_mm) {
+  dw.sectionTables();
+  write_vport(dw, ext, page.width_mm() / page.height_mm());
+
+  dw.tableLinetypes(3 + static_cast<int>(layers.linetypes.size()));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Solid line", 0, 0, 0.0));
+  for (const LinetypeDef& lt : layers.linetypes) {
+    double length = 0;
+    for (double x : lt.pattern) length += std::abs(x);
+    std::vector<double> pattern = lt.pattern;  // dxflib takes a non-const pointer
+    dxf.writeLinetype(
+        dw, DL_LinetypeData(lt.name, "offtrack " + lt.role, 0, static_cast<int>(pattern.size()),
+                            length, pattern.data()));
+  }
+  dw.tableEnd();
+
+  dw.tableLayers(static_cast<int>(layers.table.size()) + 1);  // and "0"
+  write_layer(dw, DxfLayer{"0", LayerLook{}});
+  for (const DxfLayer& l : layers.table) write_layer(dw, l);
+  dw.tableEnd();
+
+  dw.tableStyle(4);
+  dxf.writeStyle(dw, DL_StyleData("Standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
+  write_text_style(dw, "OFFTRACK", "DejaVuSans.ttf", "DejaVu Sans", false);
+  write_text_style(dw, "OFFTRACK_BOLD", "DejaVuSans-Bold.ttf", "DejaVu Sans", true);
+  write_text_style(dw, "OFFTRACK_MONO", "DejaVuSansMono.ttf", "DejaVu Sans Mono", false);
+  dw.tableEnd();
+  dxf.writeView(dw);
+  dxf.writeUcs(dw);
+  dw.tableAppid(1);
+  dxf.writeAppid(dw, "ACAD");
+  dw.tableEnd();
+  const double arrow = style.role("radii_dimensions").arrow_mm * per_mm;
+  dxf.writeDimStyle(dw, arrow, arrow / 2, arrow / 4, arrow / 4, arrow);
+  dxf.writeBlockRecord(dw);
+  for (const PlannedBlock& b : blocks.blocks) dxf.writeBlockRecord(dw, b.name);
+  dw.tableEnd();
+  dw.sectionEnd();
+}
+
+void write_blocks(DL_Dxf& dxf, StringWriter& dw, DxfPainter& painter, const Layout& scene,
+                  const LayerPlan& layers, const BlockPlan& blocks) {
+  dw.sectionBlocks();
+  for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
+    dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
+    dxf.writeEndBlock(dw, name);
+  }
+  for (const PlannedBlock& b : blocks.blocks) {
+    dxf.writeBlock(dw, DL_BlockData(b.name, 0, 0.0, 0.0, 0.0));
+    const auto& items = scene.layers[b.layer].items;
+    for (std::size_t k = b.block->first; k < b.block->first + b.block->count; ++k)
+      painter.draw(local_item(*b.block, items[k]), layers.table[layers.item_layer[b.layer][k]]);
+    dxf.writeEndBlock(dw, b.name);
+  }
+  dw.sectionEnd();
+}
+
+/// The passed-through line work: LWPOLYLINEs with their bulges, all ByLayer.
+void write_pass_through(DL_Dxf& dxf, StringWriter& dw, const DrawingUnits& u,
+                        const LayerPlan& layers, const std::vector<DxfPassThrough>& shapes) {
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const DxfPassThrough& p = shapes[i];
+    if (p.points.size() < 2) continue;
+    const DL_Attributes a(layers.table[layers.pass_layer[i]].name, 256, -1, -1, "BYLAYER");
+    dxf.writePolyline(
+        dw, DL_PolylineData(static_cast<int>(p.points.size()), 0, 0, p.closed ? 1 : 0), a);
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const Vec2 q = u.point(p.points[k]);
+      dxf.writeVertex(dw, DL_VertexData(q.x(), q.y(), 0, k < p.bulges.size() ? p.bulges[k] : 0.0));
+    }
+    dxf.writePolylineEnd(dw);
+  }
+}
+
+/// The world layers' items in scene order: each block's range as one INSERT at its first item.
+void write_world(DL_Dxf& dxf, StringWriter& dw, DxfPainter& painter, const DrawingUnits& u,
+                 const Layout& scene, const LayerPlan& layers, const BlockPlan& blocks) {
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    if (layers.item_layer[i].empty()) continue;
+    const auto& items = scene.layers[i].items;
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const DxfLayer& layer = layers.table[layers.item_layer[i][k]];
+      const int bk = blocks.block_of[i].empty() ? -1 : blocks.block_of[i][k];
+      if (bk < 0) {
+        painter.draw(items[k], layer);
+        continue;
+      }
+      const PlannedBlock& b = blocks.blocks[static_cast<std::size_t>(bk)];
+      if (k != b.block->first) continue;
+      const Vec2 at = u.point(b.block->insert);
+      dxf.writeInsert(dw,
+                      DL_InsertData(b.name, at.x(), at.y(), 0, 1, 1, 1,
+                                    degrees_0_360(b.block->rotation), 1, 1, 0, 0),
+                      DL_Attributes(layer.name, 256, -1, -1, "BYLAYER"));
+    }
+  }
+}
+
 }  // namespace
 
 int nearest_aci(const Rgba& c) {
@@ -758,234 +1104,28 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
                           const PageSetup& page, const Placement& placement,
                           const RenderOptions& options) {
   const DrawingUnits u{&placement, metres_per(options.units)};
-  const double mm = u.per_mm();
-
-  // Names: one DXF layer per world layer, then the title layer; a linetype per dashed role.
-  NameSet layer_names;
-  std::vector<std::string> dxf_layers(scene.layers.size());
-  // Layers split by role: the DXF layer of each item (empty for the other layers).
-  std::vector<std::vector<std::string>> item_layers(scene.layers.size());
-  std::vector<std::string> table;  // every layer name, in order
-  std::vector<LinetypeDef> linetypes;
-  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
-    const LaidLayer& l = scene.layers[i];
-    if (l.space != Space::world) continue;
-    const auto& split = options.dxf_split_by_role;
-    if (std::find(split.begin(), split.end(), l.name) != split.end()) {
-      std::vector<std::pair<std::string, std::string>> by_role;  // role, DXF layer
-      for (const LaidItem& it : l.items) {
-        auto known = std::find_if(by_role.begin(), by_role.end(),
-                                  [&](const auto& p) { return p.first == it.role; });
-        if (known == by_role.end()) {
-          by_role.emplace_back(it.role, layer_names.claim(dxf_name(l.name + "-" + it.role)));
-          table.push_back(by_role.back().second);
-          known = std::prev(by_role.end());
-        }
-        item_layers[i].push_back(known->second);
-      }
-    } else {
-      dxf_layers[i] = layer_names.claim(dxf_name(l.name));
-      table.push_back(dxf_layers[i]);
-    }
-    for (const LaidItem& it : l.items) {
-      const RoleStyle& s = style.role(it.role);
-      if (!s.stroke.visible()) continue;
-      const auto known = std::find_if(linetypes.begin(), linetypes.end(),
-                                      [&](const LinetypeDef& d) { return d.role == it.role; });
-      if (known != linetypes.end()) continue;
-      std::vector<double> pattern = dash_pattern(s, mm);
-      if (!pattern.empty()) linetypes.push_back({linetype_name(it.role), it.role, pattern});
-    }
-  }
-  // Passed-through line work keeps its own layer names (made unique like the others).
-  std::vector<std::string> pass_layers;
-  {
-    std::vector<std::pair<std::string, std::string>> seen;  // given name, DXF name
-    for (const DxfPassThrough& p : options.dxf_pass_through) {
-      auto known =
-          std::find_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first == p.layer; });
-      if (known == seen.end()) {
-        seen.emplace_back(p.layer, layer_names.claim(dxf_name(p.layer)));
-        table.insert(table.begin() + static_cast<std::ptrdiff_t>(seen.size() - 1),
-                     seen.back().second);
-        known = std::prev(seen.end());
-      }
-      pass_layers.push_back(known->second);
-    }
-  }
-  const std::string title_layer = layer_names.claim("title");
-
-  // Blocks: each usable one (its layer laid out item for item as in the source scene, only
-  // polylines and polygons in its range), with the items it covers.
-  struct PlannedBlock {
-    const DxfBlock* block;
-    std::size_t layer;
-    std::string name;
-  };
-  std::vector<PlannedBlock> blocks;
-  std::vector<std::vector<int>> block_of(scene.layers.size());  // per laid item: block or -1
-  {
-    NameSet block_names;
-    for (const DxfBlock& b : options.dxf_blocks) {
-      std::size_t li = scene.layers.size();
-      for (std::size_t i = 0; i < scene.layers.size(); ++i)
-        if (scene.layers[i].name == b.layer && scene.layers[i].space == Space::world) li = i;
-      const Layer* src = source.find(b.layer);
-      if (li == scene.layers.size() || !src || b.count == 0) continue;
-      const auto& items = scene.layers[li].items;
-      if (items.size() != src->items.size() || b.first + b.count > items.size()) continue;
-      bool plain = true;
-      for (std::size_t k = b.first; k < b.first + b.count; ++k)
-        plain = plain && (std::holds_alternative<Polyline>(items[k].shape) ||
-                          std::holds_alternative<Polygon>(items[k].shape));
-      if (!plain) continue;
-      if (block_of[li].empty()) block_of[li].assign(items.size(), -1);
-      bool free = true;
-      for (std::size_t k = b.first; k < b.first + b.count; ++k) free = free && block_of[li][k] < 0;
-      if (!free) continue;
-      for (std::size_t k = b.first; k < b.first + b.count; ++k)
-        block_of[li][k] = static_cast<int>(blocks.size());
-      blocks.push_back({&b, li, block_names.claim(dxf_name(b.name))});
-    }
-  }
-  // A world point in a block's local frame.
-  const auto to_local = [](const DxfBlock& b, const Vec2& p) {
-    const Vec2 d = p - b.insert;
-    const double c = std::cos(b.rotation), s = std::sin(b.rotation);
-    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
-  };
-  const auto local_item = [&](const DxfBlock& b, LaidItem item) {
-    if (auto* pl = std::get_if<Polyline>(&item.shape))
-      for (Vec2& p : pl->points) p = to_local(b, p);
-    if (auto* pg = std::get_if<Polygon>(&item.shape))
-      for (Ring& r : pg->rings)
-        for (Vec2& p : r) p = to_local(b, p);
-    return item;
-  };
-
-  // The notes on the title layer, below the drawing.
-  std::vector<std::pair<std::string, std::string>> notes;  // role, text
-  if (!options.title.empty()) notes.emplace_back("title_text", options.title);
-  if (!options.subject.empty()) notes.emplace_back("legend", options.subject);
-  notes.emplace_back(
-      "legend",
-      fmt::format("Model space in {}; text, arrowheads and dashes sized for {}",
-                  options.units == Units::ft ? "feet" : "metres", placement.scale.label()));
+  const double per_mm = u.per_mm();
+  const LayerPlan layers = plan_layers(scene, style, options.dxf, per_mm);
+  const BlockPlan blocks = plan_blocks(scene, source, layers, options.dxf.blocks);
   const Box world = world_bounds(source);
   Box ext;
   if (!world.empty) {
     ext.extend(u.point(world.min));
     ext.extend(u.point(world.max));
   }
-  const Vec2 corner = world.empty ? Vec2(0, 0) : ext.min;
-  std::vector<Vec2> note_at;
-  double y = corner.y() - 8 * mm;
-  for (const auto& [role, text] : notes) {
-    const double em = style.role(role).font_size_pt * mm_per_pt * mm;
-    y -= cap_per_em * em;
-    note_at.emplace_back(corner.x(), y);
-    ext.extend(note_at.back());
-    y -= 0.8 * em;
-  }
+  const std::vector<Note> notes = plan_notes(options, style, placement, per_mm, ext);
 
   DL_Dxf dxf;
   StringWriter dw;
   write_header(dw, options.units, ext);
-
-  dw.sectionTables();
-  write_vport(dw, ext, page.width_mm() / page.height_mm());
-
-  dw.tableLinetypes(3 + static_cast<int>(linetypes.size()));
-  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "", 0, 0, 0.0));
-  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "", 0, 0, 0.0));
-  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Solid line", 0, 0, 0.0));
-  for (LinetypeDef& lt : linetypes) {
-    double length = 0;
-    for (double x : lt.pattern) length += std::abs(x);
-    dxf.writeLinetype(
-        dw, DL_LinetypeData(lt.name, "offtrack " + lt.role, 0, static_cast<int>(lt.pattern.size()),
-                            length, lt.pattern.data()));
-  }
-  dw.tableEnd();
-
-  const auto layer_entry = [&](const std::string& name) {
-    dxf.writeLayer(dw, DL_LayerData(name, 0), DL_Attributes("", 7, -3, "CONTINUOUS", 1.0));
-  };
-  dw.tableLayers(static_cast<int>(table.size()) + 2);  // and "0" and the title layer
-  layer_entry("0");
-  for (const std::string& name : table) layer_entry(name);
-  layer_entry(title_layer);
-  dw.tableEnd();
-
-  dw.tableStyle(4);
-  dxf.writeStyle(dw, DL_StyleData("Standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
-  write_text_style(dw, "OFFTRACK", "DejaVuSans.ttf", "DejaVu Sans", false);
-  write_text_style(dw, "OFFTRACK_BOLD", "DejaVuSans-Bold.ttf", "DejaVu Sans", true);
-  write_text_style(dw, "OFFTRACK_MONO", "DejaVuSansMono.ttf", "DejaVu Sans Mono", false);
-  dw.tableEnd();
-  dxf.writeView(dw);
-  dxf.writeUcs(dw);
-  dw.tableAppid(1);
-  dxf.writeAppid(dw, "ACAD");
-  dw.tableEnd();
-  const double arrow = style.role("radii_dimensions").arrow_mm * mm;
-  dxf.writeDimStyle(dw, arrow, arrow / 2, arrow / 4, arrow / 4, arrow);
-  dxf.writeBlockRecord(dw);
-  for (const PlannedBlock& b : blocks) dxf.writeBlockRecord(dw, b.name);
-  dw.tableEnd();
-  dw.sectionEnd();
-
-  dw.sectionBlocks();
-  for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
-    dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
-    dxf.writeEndBlock(dw, name);
-  }
+  write_tables(dxf, dw, layers, blocks, ext, page, style, per_mm);
   DxfPainter painter(dxf, dw, style, u);
-  for (const PlannedBlock& b : blocks) {
-    dxf.writeBlock(dw, DL_BlockData(b.name, 0, 0.0, 0.0, 0.0));
-    const auto& items = scene.layers[b.layer].items;
-    for (std::size_t k = b.block->first; k < b.block->first + b.block->count; ++k)
-      painter.draw(local_item(*b.block, items[k]), dxf_layers[b.layer]);
-    dxf.writeEndBlock(dw, b.name);
-  }
-  dw.sectionEnd();
-
+  write_blocks(dxf, dw, painter, scene, layers, blocks);
   dw.sectionEntities();
-  for (std::size_t i = 0; i < options.dxf_pass_through.size(); ++i) {
-    const DxfPassThrough& p = options.dxf_pass_through[i];
-    if (p.points.size() < 2) continue;
-    // Colour 256, lineweight -1, linetype BYLAYER: as the layer says.
-    const DL_Attributes a(pass_layers[i], 256, -1, -1, "BYLAYER");
-    dxf.writePolyline(
-        dw, DL_PolylineData(static_cast<int>(p.points.size()), 0, 0, p.closed ? 1 : 0), a);
-    for (std::size_t k = 0; k < p.points.size(); ++k) {
-      const Vec2 q = u.point(p.points[k]);
-      dxf.writeVertex(dw, DL_VertexData(q.x(), q.y(), 0, k < p.bulges.size() ? p.bulges[k] : 0.0));
-    }
-    dxf.writePolylineEnd(dw);
-  }
-  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
-    if (scene.layers[i].space != Space::world) continue;
-    const auto& items = scene.layers[i].items;
-    for (std::size_t k = 0; k < items.size(); ++k) {
-      const int bk = block_of[i].empty() ? -1 : block_of[i][k];
-      if (bk >= 0) {
-        const PlannedBlock& b = blocks[static_cast<std::size_t>(bk)];
-        if (k != b.block->first) continue;
-        const Vec2 at = u.point(b.block->insert);
-        dxf.writeInsert(dw,
-                        DL_InsertData(b.name, at.x(), at.y(), 0, 1, 1, 1,
-                                      degrees_0_360(b.block->rotation), 1, 1, 0, 0),
-                        DL_Attributes(dxf_layers[i], 256, -1, -1, "BYLAYER"));
-        continue;
-      }
-      painter.draw(items[k], item_layers[i].empty() ? dxf_layers[i] : item_layers[i][k]);
-    }
-  }
-  for (std::size_t i = 0; i < notes.size(); ++i)
-    painter.note(title_layer, notes[i].first, note_at[i], notes[i].second);
+  write_pass_through(dxf, dw, u, layers, options.dxf.pass_through);
+  write_world(dxf, dw, painter, u, scene, layers, blocks);
+  for (const Note& n : notes) painter.note(layers.table[layers.title], n.role, n.at, n.text);
   dw.sectionEnd();
-
   dxf.writeObjects(dw);
   dxf.writeObjectsEnd(dw);
   dw.dxfEOF();
@@ -996,4 +1136,27 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   return std::move(bytes);
 }
 
-}  // namespace offtrack::render::detail
+}  // namespace detail
+
+void check_dxf_layer_prefix(const std::string& prefix, const std::string& key) {
+  static constexpr std::string_view forbidden = "<>/\\\":;?*|=`,";
+  for (char c : prefix) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b <= 0x20 || b == 0x7F || forbidden.find(c) != std::string_view::npos)
+      throw InputError({}, key,
+                       b <= 0x20 || b == 0x7F
+                           ? fmt::format("the layer prefix holds a space or control character "
+                                         "(byte 0x{:02X})",
+                                         b)
+                           : fmt::format("the layer prefix holds '{}', which DXF forbids in a "
+                                         "layer name",
+                                         c),
+                       "use letters, digits, '-' and '_', e.g. --dxf-layer-prefix C-TURN- (or "
+                       "\"\" for the plain names)");
+  }
+  if (prefix.size() > 64)
+    throw InputError({}, key, fmt::format("the layer prefix is {} characters long", prefix.size()),
+                     "keep it to 64 characters or fewer (NCS: 'C-TURN-')");
+}
+
+}  // namespace offtrack::render

@@ -77,6 +77,28 @@ struct DxfBlock {
   double rotation = 0;
 };
 
+/// What a DXF asks beyond the drawing: wishes a caller passes by value (the other formats ignore
+/// them). See dxf_backend.hpp for how each is written.
+struct DxfOptions {
+  /// Scene layers whose items go to one DXF layer per role, named LAYER-ROLE (e.g. a sheet's
+  /// "paths": "paths-lead_path", the CTR path, on its own layer so CAD can freeze it).
+  std::vector<std::string> split_by_role;
+  std::vector<DxfPassThrough> pass_through;  ///< drawn first, on their own layers
+  /// World layers left out of the DXF because pass_through draws the same lines exactly (a plan
+  /// underlay "plan-KERB" when the plan's own "KERB" is passed through): each line once.
+  std::vector<std::string> replaced_by_pass_through;
+  std::vector<DxfBlock> blocks;  ///< item ranges written as BLOCKs
+  /// Layer names: "" keeps the scene's names ("paths-lead_path"); otherwise the prefix followed
+  /// by the name in capitals with every other character '-' ("C-TURN-" + "PATHS-LEAD-PATH"): the
+  /// US National CAD Standard's discipline-major-minor pattern. Passed-through layers keep their
+  /// own names. Checked by check_dxf_layer_prefix().
+  std::string layer_prefix;
+};
+
+/// Throws InputError at `key` if `prefix` holds a character that DXF forbids in a layer name
+/// (< > / \ " : ; ? * | = ` , or a control character or space) or is longer than 64 characters.
+void check_dxf_layer_prefix(const std::string& prefix, const std::string& key);
+
 struct RenderOptions {
   double dpi = 150;                     ///< PNG only; [min_dpi, max_dpi]
   std::string title;                    ///< PDF /Title; DXF: a TEXT on the "title" layer
@@ -85,11 +107,7 @@ struct RenderOptions {
   Units units = Units::m;               ///< DXF only: model-space units (metres or feet)
   LayerSelection layers;                ///< which layers to draw (after layout: see layout.hpp)
   std::string layers_key = "--layers";  ///< the option named in an unknown-layer error
-  /// DXF only: scene layers whose items go to one DXF layer per role, named LAYER-ROLE (e.g. a
-  /// sheet's "paths": "paths-lead_path", the CTR path, on its own layer so CAD can freeze it).
-  std::vector<std::string> dxf_split_by_role;
-  std::vector<DxfPassThrough> dxf_pass_through;  ///< DXF only: drawn first, on their own layers
-  std::vector<DxfBlock> dxf_blocks;              ///< DXF only: item ranges written as BLOCKs
+  DxfOptions dxf;                       ///< DXF only
   /// PDF creation/modification date, seconds since 1970-01-01T00:00:00Z (>= 0). The caller
   /// chooses it (the CLI: SOURCE_DATE_EPOCH, io/source_date.hpp); the default is 2000-01-01 so
   /// that output never depends on the clock.

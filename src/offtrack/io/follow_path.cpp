@@ -57,7 +57,7 @@ void resolve(PathFile& pf, const VehicleFile& vf, const std::string& path_file) 
     pf.notes.push_back(fmt::format("path: alignment '{}' of {}, stations {:.3f} to {:.3f}{}",
                                    a.name, f.file, a.start_station / a.metres_per_unit,
                                    (a.start_station + a.path.length()) / a.metres_per_unit,
-                                   f.reverse ? ", driven backward" : ""));
+                                   f.reverse ? ", from its end" : ""));
     if (pf.speed && vf.steer_rate) {
       std::vector<geom::Segment> segs;
       for (std::size_t i = 0; i < pf.path.size(); ++i) segs.push_back(pf.path.segment(i));

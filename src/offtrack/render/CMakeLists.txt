@@ -13,10 +13,12 @@ set(OFFTRACK_RENDER_SOURCES
     paper.cpp
     plot.cpp
     plot_contour.cpp
+    png_phys.cpp
     render.cpp
     scale.cpp
     scene.cpp
     style.cpp
+    svg_layers.cpp
     math_text.cpp
     text_metrics.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_RENDER_SOURCES})

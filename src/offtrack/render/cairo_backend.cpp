@@ -8,6 +8,8 @@
 
 #include "offtrack/render/far_arc.hpp"
 #include "offtrack/render/math_text.hpp"
+#include "offtrack/render/png_phys.hpp"
+#include "offtrack/render/svg_layers.hpp"
 #include "offtrack/render/text_metrics.hpp"
 
 #include <cairo-ft.h>
@@ -26,6 +28,7 @@
 #include <cstring>
 #include <ctime>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -546,9 +549,12 @@ int png_pixels(double mm, double dpi) {
   return static_cast<int>(std::lround(mm / 25.4 * dpi));
 }
 
-std::string draw_with_cairo(const Layout& layout, const Style& style, const PageSetup& page,
-                            const Placement& placement, Format format,
-                            const RenderOptions& options) {
+namespace {
+
+/// One document of `layers` (and the style's background when `background`).
+std::string draw_document(std::span<const LaidLayer> layers, bool background, const Style& style,
+                          const PageSetup& page, const Placement& placement, Format format,
+                          const RenderOptions& options) {
   const double w = page.width_mm(), h = page.height_mm();
   std::string bytes;
   Surface surface;
@@ -595,12 +601,12 @@ std::string draw_with_cairo(const Layout& layout, const Style& style, const Page
     cairo_scale(cr.get(), device_per_mm, device_per_mm);
     const FontOptions fo = font_options();
     cairo_set_font_options(cr.get(), fo.get());
-    if (style.background) {
+    if (background && style.background) {
       set_colour(cr.get(), *style.background);
       cairo_rectangle(cr.get(), 0, 0, w, h);
       cairo_fill(cr.get());
     }
-    for (const LaidLayer& layer : layout.layers) {
+    for (const LaidLayer& layer : layers) {
       CairoPainter painter(cr.get(), style, Frame{h, &placement, layer.space}, paper_colour(style));
       for (const LaidItem& item : layer.items) painter.draw(item);
     }
@@ -610,12 +616,31 @@ std::string draw_with_cairo(const Layout& layout, const Style& style, const Page
   if (format == Format::png) {
     cairo_surface_flush(surface.get());
     check(cairo_surface_write_to_png_stream(surface.get(), append, &bytes), "PNG");
+    return with_png_phys(bytes, options.dpi);  // its size on paper: the rendered dpi
   } else {
     cairo_surface_finish(surface.get());
     check(cairo_surface_status(surface.get()), "finishing the document");
   }
   if (format == Format::svg) return normalise_svg_ids(bytes);
   return bytes;
+}
+
+}  // namespace
+
+std::string draw_with_cairo(const Layout& layout, const Style& style, const PageSetup& page,
+                            const Placement& placement, Format format,
+                            const RenderOptions& options) {
+  if (format != Format::svg)
+    return draw_document(layout.layers, true, style, page, placement, format, options);
+  // SVG: each layer its own document, merged into Inkscape layers (svg_layers.hpp).
+  std::vector<SvgPart> parts;
+  if (style.background || layout.layers.empty())
+    parts.push_back(
+        {"background", draw_document({}, true, style, page, placement, format, options)});
+  for (const LaidLayer& l : layout.layers)
+    parts.push_back({l.name, draw_document(std::span<const LaidLayer>(&l, 1), false, style, page,
+                                           placement, format, options)});
+  return merge_svg_layers(parts);
 }
 
 InkRaster rasterize_ink(const std::vector<LaidLayer>& layers, const Style& style,

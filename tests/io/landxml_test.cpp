@@ -144,14 +144,20 @@ TEST_CASE("io.landxml.path_file_follows_an_alignment", "[io]") {
   CHECK((pf.origin + pf.path.at(0).position - (a.origin + a.path.at(0).position)).norm() < 1e-9);
   CHECK((pf.origin + pf.path.at(300).position - (a.origin + a.path.at(300).position)).norm() <
         1e-9);
-  // Driven backward: from the far end, facing back along it, the curve now a left turn.
+  // reverse = true: backing along it (as for a plan polyline): the same ground track, the
+  // vehicle facing against the travel, so the facing heading is turned by pi and each facing
+  // curvature changes sign.
   std::ofstream(p) << "units = \"m\"\n[[segment]]\nfollow = { file = \"road.xml\", alignment = "
                       "\"Main St\" }\nreverse = true\n";
   io::PathFile back = io::read_path(p);
   io::resolve(back, v, p);
   const io::Alignment whole = read("metric.xml", "Main St");
-  CHECK((back.origin + back.path.at(0).position - whole.elements.back().end).norm() < 1e-6);
+  CHECK(back.path.segment(2).direction == -1);
   CHECK(back.path.segment(2).kappa_from == Approx(1.0 / 250).margin(1e-15));
-  CHECK((back.origin + back.path.at(490).position - whole.elements.front().start).norm() < 1e-6);
+  CHECK(back.path.start().heading == Approx(geom::rad(60) + geom::pi).margin(1e-12));
+  for (std::size_t i = 0; i < whole.elements.size(); ++i) {
+    const double s_end = whole.path.segment_start(i + 1);
+    CHECK((back.origin + back.path.at(s_end).position - whole.elements[i].end).norm() < 1e-6);
+  }
   std::filesystem::remove_all(dir);
 }

@@ -26,19 +26,20 @@ std::string xy(const geom::Vec2& p, const geom::Vec2& origin, double to_unit) {
                      (origin.y() + p.y()) / to_unit);
 }
 
-/// `p` driven the other way: from its end, facing back along it; each segment in reverse order
-/// with its curvatures swapped and negated (a left turn one way is a right turn the other).
-geom::Path reversed(const geom::Path& p) {
+/// `p` driven backwards (reverse = true, as for a plan polyline): the same ground track in the
+/// same order, the vehicle facing against the travel. With sigma = -1 and the facing heading
+/// h + pi, dp/ds is unchanged and dh/ds = sigma * kappa keeps the track's turning, so every
+/// facing curvature changes sign (path.hpp).
+geom::Path backwards(const geom::Path& p) {
   std::vector<geom::Segment> segs;
-  for (std::size_t i = p.size(); i-- > 0;) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
     geom::Segment g = p.segment(i);
-    const double k0 = g.kappa_from;
-    g.kappa_from = -g.kappa_to;
-    g.kappa_to = -k0;
+    g.kappa_from = -g.kappa_from;
+    g.kappa_to = -g.kappa_to;
+    g.direction = -g.direction;
     segs.push_back(g);
   }
-  const geom::Pose& end = p.segment_start_pose(p.size());
-  return geom::Path(geom::Pose{end.position, end.heading + geom::pi}, std::move(segs));
+  return geom::Path(geom::Pose{p.start().position, p.start().heading + geom::pi}, std::move(segs));
 }
 
 }  // namespace
@@ -53,11 +54,11 @@ void resolve(PathFile& pf, const VehicleFile& vf, const std::string& path_file) 
     const Alignment a = read_landxml_alignment({relative_to(path_file, f.file), f.alignment,
                                                 f.from_station, f.to_station, f.where, f.key});
     pf.origin = a.origin;
-    pf.path = f.reverse ? reversed(a.path) : a.path;
+    pf.path = f.reverse ? backwards(a.path) : a.path;
     pf.notes.push_back(fmt::format("path: alignment '{}' of {}, stations {:.3f} to {:.3f}{}",
                                    a.name, f.file, a.start_station / a.metres_per_unit,
                                    (a.start_station + a.path.length()) / a.metres_per_unit,
-                                   f.reverse ? ", from its end" : ""));
+                                   f.reverse ? ", backing" : ""));
     if (pf.speed && vf.steer_rate) {
       std::vector<geom::Segment> segs;
       for (std::size_t i = 0; i < pf.path.size(); ++i) segs.push_back(pf.path.segment(i));

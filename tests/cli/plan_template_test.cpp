@@ -159,6 +159,8 @@ for e in msp.query("LWPOLYLINE[layer=='C-TURN-PATHS-LEAD-PATH']"):
     assert e.dxf.color == 256 and e.dxf.lineweight == -1 and e.dxf.linetype.upper() == "BYLAYER", e.dxf.all_existing_dxf_attribs()
 for l in doc.layers:
     assert l.dxf.linetype in doc.linetypes, (l.dxf.name, l.dxf.linetype)
+# The conflict is hatched as a HATCH entity (a user-defined pattern), not as exploded lines.
+assert msp.query("HATCH[layer=='C-TURN-CONFLICTS']"), "no conflict HATCH"
 # The degree sign reads back as one: the angle marks say 0°, 30°, 60°, 90°.
 marks = sorted(e.plain_text() for e in msp.query("TEXT[layer=='C-TURN-LABELS']") if e.plain_text().endswith("\u00b0"))
 assert marks == ["0\u00b0", "30\u00b0", "60\u00b0", "90\u00b0"], marks

@@ -178,17 +178,21 @@ TEST_CASE("render.dxf.demo_scene_passes_the_audit_in_every_style") {
 for name in ('envelope', 'paths', 'marks', 'dimensions', 'vehicle', 'title'):
     assert name in doc.layers, name
 kinds = {e.dxftype() for e in msp}
-for k in ('LWPOLYLINE', 'CIRCLE', 'ARC', 'TEXT', 'LINE', 'SOLID'):
+for k in ('LWPOLYLINE', 'CIRCLE', 'ARC', 'TEXT', 'LINE', 'SOLID', 'HATCH'):
     assert k in kinds, (k, kinds)
 labels = [e.plain_text() for e in on('labels', 'TEXT')]  # dimension text: layer labels
 assert 'R 12.80 m' in labels and '8.50 m' in labels, labels
-# The envelope's Hatch item (1 mm at 1:200 = 0.2 m apart) stays inside its 3 x 2 m rectangle at
-# (-6, -12); the draft style also hatches the whole envelope polygon.
-hatch = [e for e in on('envelope', 'LINE')]
-assert hatch
-for e in hatch if style != 'draft' else []:
-    for p in (e.dxf.start, e.dxf.end):
-        assert -7.5 - 1e-9 <= p.x <= -4.5 + 1e-9 and -13 - 1e-9 <= p.y <= -11 + 1e-9, p
+# The envelope's Hatch item is one HATCH entity with a user-defined pattern: one family of lines
+# 1 mm apart at 1:200 (0.2 m), its boundary the 3 x 2 m rectangle at (-6, -12); the draft style
+# also hatches the whole envelope polygon.
+hatches = [h for h in on('envelope', 'HATCH') if h.dxf.solid_fill == 0]
+assert hatches and all(h.dxf.pattern_type == 0 for h in hatches), [h.dxf.pattern_type for h in hatches]
+box = [h for h in hatches if all(-7.5 - 1e-9 <= v.x <= -4.5 + 1e-9 and -13 - 1e-9 <= v.y <= -11 + 1e-9
+                                 for path in h.paths for e in path.edges for v in (e.start, e.end))]
+assert len(box) == 1, len(box)
+lines = box[0].pattern.lines
+assert len(lines) == 1 and near(math.hypot(*lines[0].offset), 0.2, 1e-12), [l.offset for l in lines]
+assert not on('envelope', 'LINE'), 'hatching is a HATCH, not exploded lines'
 )") == 0);
   }
   // A dark-stroked style writes black as ACI 7; the report style's colours carry true colour.

@@ -266,68 +266,6 @@ std::vector<double> dash_pattern(const RoleStyle& s, double per_mm) {
 
 // ---- geometry ---------------------------------------------------------------------------------
 
-using Segment = std::pair<Vec2, Vec2>;
-
-/// The parts inside `rings` (combined by `rule`) of the lines at `angle` (radians), `spacing`
-/// apart and phased to the origin. All in paper mm.
-std::vector<Segment> hatch_segments(const std::vector<Ring>& rings, FillRule rule, double angle,
-                                    double spacing) {
-  const Vec2 d = geom::unit(angle), n = geom::left_normal(angle);
-  double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
-  for (const Ring& r : rings)
-    for (const Vec2& p : r) {
-      tmin = std::min(tmin, p.dot(n));
-      tmax = std::max(tmax, p.dot(n));
-    }
-  std::vector<Segment> out;
-  if (!(tmin <= tmax)) return out;
-  const double k0 = std::ceil(tmin / spacing), k1 = std::floor(tmax / spacing);
-  if (k1 - k0 > 200000) throw std::invalid_argument("hatch too dense (more than 200000 lines)");
-  struct Crossing {
-    double u;
-    int winding;
-  };
-  std::vector<Crossing> xs;
-  // Counted, not `++k` on a double: from 2^53 on that would not advance (rings at 1e300 mm).
-  if (!(k1 >= k0)) return out;  // no line crosses (or rings at infinity)
-  const auto lines = static_cast<long long>(k1 - k0);
-  for (long long line = 0; line <= lines; ++line) {
-    const double t = (k0 + static_cast<double>(line)) * spacing;
-    xs.clear();
-    for (const Ring& r : rings) {
-      if (r.size() < 2) continue;
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        const Vec2& a = r[i];
-        const Vec2& b = r[(i + 1) % r.size()];
-        const double an = a.dot(n), bn = b.dot(n);
-        if ((an > t) == (bn > t)) continue;
-        const Vec2 p = a + (t - an) / (bn - an) * (b - a);
-        xs.push_back({p.dot(d), bn > an ? 1 : -1});
-      }
-    }
-    std::sort(xs.begin(), xs.end(), [](const Crossing& x, const Crossing& y) {
-      return x.u < y.u || (x.u == y.u && x.winding < y.winding);
-    });
-    int winding = 0;
-    for (std::size_t j = 0; j + 1 < xs.size(); ++j) {
-      winding += xs[j].winding;
-      const bool inside = rule == FillRule::even_odd ? j % 2 == 0 : winding != 0;
-      if (inside && xs[j + 1].u > xs[j].u)
-        out.emplace_back(t * n + xs[j].u * d, t * n + xs[j + 1].u * d);
-    }
-  }
-  return out;
-}
-
-/// A circle as a polygon whose chords stray at most `tol` from it (same units as `r`).
-Ring circle_ring(const Vec2& c, double r, double r_mm) {
-  const double tol = 0.01;  // mm on paper, as the Cairo backend
-  const int n = circle_polygon_sides(r_mm, tol);
-  Ring ring;
-  for (int i = 0; i < n; ++i) ring.push_back(c + r * geom::unit(2 * geom::pi * i / n));
-  return ring;
-}
-
 double degrees_0_360(double rad) {
   double d = std::fmod(geom::deg(rad), 360.0);
   if (d < 0) d += 360.0;
@@ -408,11 +346,7 @@ class DxfPainter {
   void operator()(const Polygon& p) {
     const bool opaque = s_->fill && s_->fill->a == 255;
     if (opaque) solid_fill(p.rings, nullptr);
-    if (s_->hatch) {
-      std::vector<Ring> paper;
-      for (const Ring& r : p.rings) paper.push_back(to_paper(r));
-      hatch_lines(paper, p.rule, s_->hatch->angle, s_->hatch->spacing_mm);
-    }
+    if (s_->hatch) pattern_hatch(p.rings, nullptr, s_->hatch->angle, s_->hatch->spacing_mm);
     if (const auto a = outline()) {
       for (const Ring& r : p.rings)
         if (r.size() >= 2) polyline(r, true, *a);
@@ -422,11 +356,7 @@ class DxfPainter {
   void operator()(const Circle& c) {
     const bool opaque = s_->fill && s_->fill->a == 255;
     if (opaque) solid_fill({}, &c);
-    if (s_->hatch) {
-      const double r_mm = u_.placement->to_paper(c.radius);
-      hatch_lines({circle_ring(u_.placement->to_paper(c.centre), r_mm, r_mm)}, FillRule::nonzero,
-                  s_->hatch->angle, s_->hatch->spacing_mm);
-    }
+    if (s_->hatch) pattern_hatch({}, &c, s_->hatch->angle, s_->hatch->spacing_mm);
     if (const auto a = outline()) {
       const Vec2 q = u_.point(c.centre);
       dxf_.writeCircle(dw_, DL_CircleData(q.x(), q.y(), 0, u_.length(c.radius)), *a);
@@ -487,11 +417,7 @@ class DxfPainter {
   void operator()(const Dimension&) {}
   void operator()(const RadialDimension&) {}
 
-  void operator()(const Hatch& h) {
-    std::vector<Ring> paper;
-    for (const Ring& r : h.rings) paper.push_back(to_paper(r));
-    hatch_lines(paper, h.rule, h.angle, h.spacing_mm);
-  }
+  void operator()(const Hatch& h) { pattern_hatch(h.rings, nullptr, h.angle, h.spacing_mm); }
 
  private:
   /// An entity's attributes, each ByLayer where it equals the layer's own (colour 256,
@@ -521,13 +447,6 @@ class DxfPainter {
     return std::nullopt;
   }
 
-  Ring to_paper(const Ring& r) const {
-    Ring out;
-    out.reserve(r.size());
-    for (const Vec2& p : r) out.push_back(u_.placement->to_paper(p));
-    return out;
-  }
-
   void polyline(const std::vector<Vec2>& pts, bool closed, const DL_Attributes& a) {
     // Flag 128: the linetype runs on across vertices (curves are many short segments).
     dxf_.writePolyline(
@@ -543,15 +462,16 @@ class DxfPainter {
     dxf_.writeLine(dw_, DL_LineData(a.x(), a.y(), 0, b.x(), b.y(), 0), attr);
   }
 
-  /// A solid HATCH in the role's fill colour: of `rings` (world), or of `circle`.
-  void solid_fill(const std::vector<Ring>& rings, const Circle* circle) {
-    const DL_Attributes a = attributes(*s_->fill, dxf_lineweight(s_->line_width_mm), "CONTINUOUS");
+  /// The boundary loops of a HATCH: one per ring of `rings` (world; rings of fewer than three
+  /// points are left out) or the circle. Returns how many loops there are.
+  static int loop_count(const std::vector<Ring>& rings, const Circle* circle) {
     int loops = circle ? 1 : 0;
     for (const Ring& r : rings)
       if (r.size() >= 3) ++loops;
-    if (loops == 0) return;
-    const DL_HatchData data(loops, true, 1.0, 0.0, "SOLID");
-    dxf_.writeHatch1(dw_, data, a);
+    return loops;
+  }
+
+  void write_loops(const std::vector<Ring>& rings, const Circle* circle) {
     if (circle) {
       const Vec2 q = u_.point(circle->centre);
       dxf_.writeHatchLoop1(dw_, DL_HatchLoopData(1));
@@ -569,15 +489,51 @@ class DxfPainter {
       }
       dxf_.writeHatchLoop2(dw_, loop);
     }
+  }
+
+  /// A solid HATCH in the role's fill colour: of `rings` (world), or of `circle`.
+  void solid_fill(const std::vector<Ring>& rings, const Circle* circle) {
+    const DL_Attributes a = attributes(*s_->fill, dxf_lineweight(s_->line_width_mm), "CONTINUOUS");
+    const int loops = loop_count(rings, circle);
+    if (loops == 0) return;
+    const DL_HatchData data(loops, true, 1.0, 0.0, "SOLID");
+    dxf_.writeHatch1(dw_, data, a);
+    write_loops(rings, circle);
     dxf_.writeHatch2(dw_, data, a);
   }
 
-  /// Hatch lines over paper-space rings, as LINEs with the role's line.
-  void hatch_lines(const std::vector<Ring>& paper, FillRule rule, double angle, double spacing) {
+  /// A pattern HATCH in the role's line of `rings` (world) or `circle`: a user-defined pattern
+  /// (group 76 = 0) of one family of lines at `angle` (radians CCW), `spacing_mm` apart on paper
+  /// and phased to the page origin, as the other formats draw it; CAD can restyle or re-pattern it.
+  void pattern_hatch(const std::vector<Ring>& rings, const Circle* circle, double angle,
+                     double spacing_mm) {
     if (!s_->stroke.visible()) return;
-    const DL_Attributes a = stroke();
-    for (const auto& [p, q] : hatch_segments(paper, rule, angle, spacing))
-      line(u_.from_paper(p), u_.from_paper(q), a);
+    const int loops = loop_count(rings, circle);
+    if (loops == 0) return;
+    const DL_Attributes a =
+        attributes(s_->stroke, dxf_lineweight(s_->line_width_mm), layer_->look.linetype);
+    dxf_.writeHatch1(dw_, DL_HatchData(loops, false, 1.0, 0.0, "_USER"), a);
+    write_loops(rings, circle);
+    // DXF reference, HATCH: 75 style (0: odd parity), 76 pattern type (0: user-defined), 52
+    // angle (degrees), 41 spacing, 77 not double, 78 one definition line: 53 its angle, 43/44 a
+    // point on it, 45/46 the offset to the next line (the spacing along the left normal), 79 no
+    // dashes; 98 no seed points.
+    const double spacing = spacing_mm * u_.per_mm();
+    const Vec2 base = u_.from_paper(Vec2(0, 0));
+    const Vec2 offset = spacing * geom::left_normal(angle);
+    dw_.dxfInt(75, 0);
+    dw_.dxfInt(76, 0);
+    dw_.dxfReal(52, geom::deg(angle));
+    dw_.dxfReal(41, spacing);
+    dw_.dxfInt(77, 0);
+    dw_.dxfInt(78, 1);
+    dw_.dxfReal(53, geom::deg(angle));
+    dw_.dxfReal(43, base.x());
+    dw_.dxfReal(44, base.y());
+    dw_.dxfReal(45, offset.x());
+    dw_.dxfReal(46, offset.y());
+    dw_.dxfInt(79, 0);
+    dw_.dxfInt(98, 0);
   }
 
   /// Text at `anchor` (drawing units), laid out like the Cairo backend.

@@ -1,5 +1,6 @@
 // The DXF backend, read back with a real reader: ezdxf (python3-ezdxf), including its auditor.
 // Lengths in the file are drawing units: metres, or feet (1 ft = 0.3048 m) for Units::ft.
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -106,8 +107,10 @@ assert doc.header['$INSUNITS'] == 6, doc.header['$INSUNITS']
 assert doc.header['$MEASUREMENT'] == 1
 for name in ('paths', 'marks', 'my_layer_1', 'title'):
     assert name in doc.layers, name
-assert 'sheet' not in doc.layers, 'paper layers are not written'
+# The paper layer is in paper space (the layout named after the title), never in model space.
 assert not [e for e in msp if e.dxf.layer == 'sheet']
+psp = doc.layout('Known scene')
+assert [e for e in psp if e.dxf.layer == 'sheet' and e.dxftype() == 'LWPOLYLINE'], 'no title block line'
 lead = on('paths', 'LWPOLYLINE')
 assert len(lead) == 2, len(lead)
 pts = list(lead[0].get_points('xy'))
@@ -316,6 +319,45 @@ assert len(c) == 1 and c[0].dxf.color == 256 and c[0].dxf.lineweight == -1, c[0]
   CHECK_NOTHROW(check_dxf_layer_prefix("", "k"));
 }
 
+TEST_CASE("render.dxf.paper_space_layout_and_viewport_at_the_sheet_scale") {
+  // Paper space holds the paper layers at their paper positions (mm) in a layout named after the
+  // title, at the paper size; a viewport onto model space shows the drawable area at exactly the
+  // sheet's scale: view height (drawing units) / viewport height (mm) = 1 / mm_per_m (metres) or
+  // 1 / (mm_per_m * 0.3048) (feet), and its view centre maps to the viewport's centre.
+  TempDir dir("dxf-paper");
+  for (Units units : {Units::m, Units::ft}) {
+    const std::string path = render_known(dir, units, style_named("aashto"));
+    const PageSetup page = a4();
+    const Scene scene = known_scene();
+    const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+    const PaperRect area = page.drawable();
+    const Vec2 c(area.x + area.width / 2, area.y + area.height / 2);
+    const double mpu = offtrack::metres_per(units);
+    const Vec2 view = (pl.world_origin + (c - pl.paper_origin) / pl.scale.mm_per_m()) / mpu;
+    CHECK(
+        check_dxf(path, fmt::format("mpu, vx, vy, cx, cy, w, h = {}, {}, {}, {}, {}, {}, {}\n", mpu,
+                                    view.x(), view.y(), c.x(), c.y(), area.width, area.height) +
+                            R"(
+layout = doc.layout('Known scene')
+assert near(layout.dxf.paper_width, 297) and near(layout.dxf.paper_height, 210), (layout.dxf.paper_width, layout.dxf.paper_height)
+vps = sorted(layout.query('VIEWPORT'), key=lambda v: v.dxf.id)
+assert [v.dxf.id for v in vps] == [1, 2], [v.dxf.id for v in vps]
+v = vps[1]
+assert near(v.dxf.center.x, cx) and near(v.dxf.center.y, cy), v.dxf.center
+assert near(v.dxf.width, w) and near(v.dxf.height, h)
+# The sheet's scale, 1:200: 1 mm on paper is 0.2 m of model space.
+assert near(v.dxf.view_height / v.dxf.height, 0.2 / mpu, 1e-12), v.dxf.view_height / v.dxf.height
+assert near(v.dxf.view_center_point.x, vx, 1e-9) and near(v.dxf.view_center_point.y, vy, 1e-9), v.dxf.view_center_point
+assert not doc.layers.get(v.dxf.layer).dxf.plot == 1, 'the viewport border is not plotted'
+# The title block's line and text, where the scene put them on paper (mm).
+line = [e for e in layout if e.dxf.layer == 'sheet' and e.dxftype() == 'LWPOLYLINE'][0]
+pts = list(line.get_points('xy'))
+assert near(pts[0][0], 10) and near(pts[0][1], 10) and near(pts[1][0], 100), pts
+assert 'TITLE BLOCK' in [e.plain_text() for e in layout.query('TEXT')]
+)") == 0);
+  }
+}
+
 TEST_CASE("render.dxf.layer_names_stay_unique") {
   TempDir dir("dxf-names");
   Scene s;
@@ -387,7 +429,7 @@ TEST_CASE("render.dxf.demo_scene_in_every_style") {
 for layer in ('envelope', 'paths', 'marks', 'dimensions', 'vehicle'):
     assert layer in doc.layers, layer
     assert [e for e in msp if e.dxf.layer == layer], 'no entities on ' + layer
-assert 'sheet' not in doc.layers, 'paper layers are not written'
+assert not [e for e in msp if e.dxf.layer == 'sheet'], 'paper layers are not in model space'
 )") == 0);
     CHECK(slurp(path) == slurp(again));
     if (const char* out = std::getenv("OFFTRACK_DEMO_DIR")) {

@@ -72,12 +72,17 @@ class StringWriter final : public DL_WriterA {
   void dxfString(int gc, const std::string& value) const override { put(gc, value); }
 
   std::string& bytes() { return bytes_; }
+  /// While on, every entity written is in paper space: group 67 = 1 goes before its layer (8).
+  /// (dxflib's entity attributes have no paper-space flag of their own.)
+  void set_paper_space(bool on) { paper_ = on; }
 
  private:
   void put(int gc, std::string_view value) const {
+    if (paper_ && gc == 8) fmt::format_to(std::back_inserter(bytes_), "{:>3}\n1\n", 67);
     fmt::format_to(std::back_inserter(bytes_), "{:>3}\n{}\n", gc, value);
   }
   mutable std::string bytes_;
+  bool paper_ = false;
 };
 
 // ---- colours, names, text ---------------------------------------------------------------------
@@ -275,16 +280,22 @@ double degrees_0_360(double rad) {
 // ---- the drawing ------------------------------------------------------------------------------
 
 /// Lengths and points in drawing units.
+/// Lengths and points in drawing units: model space (world metres in, metres or feet out), or
+/// paper space (`paper`: a paper layer's items, already in paper mm, written as they are).
 struct DrawingUnits {
   const Placement* placement;
-  double metres_per_unit;  ///< 1 (m) or 0.3048 (ft)
+  double metres_per_unit;  ///< 1 (m) or 0.3048 (ft); 1 in paper space
+  bool paper = false;
 
-  Vec2 point(const Vec2& world) const { return world / metres_per_unit; }
-  double length(double metres) const { return metres / metres_per_unit; }
+  Vec2 point(const Vec2& p) const { return paper ? p : p / metres_per_unit; }
+  double length(double l) const { return paper ? l : l / metres_per_unit; }
   /// Drawing units per mm on paper.
-  double per_mm() const { return 1.0 / (placement->scale.mm_per_m() * metres_per_unit); }
-  /// A paper point (mm) back in drawing units, through the placement.
+  double per_mm() const {
+    return paper ? 1.0 : 1.0 / (placement->scale.mm_per_m() * metres_per_unit);
+  }
+  /// A paper point (mm) in drawing units (model space: back through the placement).
   Vec2 from_paper(const Vec2& p) const {
+    if (paper) return p;
     return point(placement->world_origin +
                  (p - placement->paper_origin) / placement->scale.mm_per_m());
   }
@@ -296,6 +307,7 @@ struct LayerLook {
   int rgb = -1;  ///< group 420 true colour, or -1
   std::string linetype = "CONTINUOUS";
   int lineweight = -3;  ///< hundredths of a mm; -3: the CAD default
+  bool plot = true;     ///< plotted (group 290)
 };
 
 struct DxfLayer {
@@ -731,7 +743,9 @@ struct LayerPlan {
   /// layers, layers replaced by the pass-through).
   std::vector<std::vector<std::size_t>> item_layer;
   std::vector<std::size_t> pass_layer;  ///< per passed-through shape: its index in `table`
+  std::vector<bool> paper;              ///< per scene layer: a paper layer (paper space)
   std::size_t title = 0;                ///< the notes' layer
+  std::size_t viewport = 0;             ///< the viewports' layer (not plotted)
   std::vector<LinetypeDef> linetypes;   ///< one per dashed role, in order of first use
 };
 
@@ -752,13 +766,15 @@ LayerPlan plan_layers(const Layout& scene, const Style& style, const DxfOptions&
   NameSet names;
   std::vector<DxfLayer> own;  // the scene's layers, in scene order
   plan.item_layer.resize(scene.layers.size());
+  plan.paper.resize(scene.layers.size());
   const auto& replaced = dxf.replaced_by_pass_through;
   const auto& split = dxf.split_by_role;
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     const LaidLayer& l = scene.layers[i];
-    if (l.space != Space::world) continue;
+    plan.paper[i] = l.space == Space::paper;
     if (std::find(replaced.begin(), replaced.end(), l.name) != replaced.end()) continue;
-    const bool by_role = std::find(split.begin(), split.end(), l.name) != split.end();
+    const bool by_role =
+        l.space == Space::world && std::find(split.begin(), split.end(), l.name) != split.end();
     std::vector<std::pair<std::string, std::size_t>> by_role_index;  // role, index in `own`
     std::size_t whole = own.size();
     if (!by_role)
@@ -808,6 +824,10 @@ LayerPlan plan_layers(const Layout& scene, const Style& style, const DxfOptions&
   plan.table.push_back({names.claim(layer_name("title", dxf.layer_prefix)),
                         look_of(style.role(title_role), title_role, per_mm)});
   plan.title = plan.table.size() - 1;
+  DxfLayer viewport{names.claim(layer_name("viewport", dxf.layer_prefix)), LayerLook{}};
+  viewport.look.plot = false;  // the viewport's border is not part of the sheet
+  plan.table.push_back(viewport);
+  plan.viewport = plan.table.size() - 1;
   return plan;
 }
 
@@ -913,7 +933,7 @@ void write_layer(StringWriter& dw, const DxfLayer& l) {
   dw.dxfInt(62, l.look.aci);
   if (l.look.rgb >= 0) dw.dxfInt(420, l.look.rgb);
   dw.dxfString(6, l.look.linetype);
-  dw.dxfInt(290, 1);
+  dw.dxfInt(290, l.look.plot ? 1 : 0);
   dw.dxfInt(370, l.look.lineweight);
   dw.dxfHex(390, 0xF);  // the "Normal" plot style (dxflib's OBJECTS section)
 }
@@ -999,7 +1019,7 @@ void write_pass_through(DL_Dxf& dxf, StringWriter& dw, const DrawingUnits& u,
 void write_world(DL_Dxf& dxf, StringWriter& dw, DxfPainter& painter, const DrawingUnits& u,
                  const Layout& scene, const LayerPlan& layers, const BlockPlan& blocks) {
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
-    if (layers.item_layer[i].empty()) continue;
+    if (layers.item_layer[i].empty() || layers.paper[i]) continue;
     const auto& items = scene.layers[i].items;
     for (std::size_t k = 0; k < items.size(); ++k) {
       const DxfLayer& layer = layers.table[layers.item_layer[i][k]];
@@ -1017,6 +1037,122 @@ void write_world(DL_Dxf& dxf, StringWriter& dw, DxfPainter& painter, const Drawi
                       DL_Attributes(layer.name, 256, -1, -1, "BYLAYER"));
     }
   }
+}
+
+/// The paper layers (title block, legend, scale bars, sketch, notes) in paper space, in paper mm
+/// as laid out: the sheet as the PDF shows it.
+void write_paper(StringWriter& dw, DxfPainter& painter, const Layout& scene,
+                 const LayerPlan& layers) {
+  dw.set_paper_space(true);
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    if (layers.item_layer[i].empty() || !layers.paper[i]) continue;
+    const auto& items = scene.layers[i].items;
+    for (std::size_t k = 0; k < items.size(); ++k)
+      painter.draw(items[k], layers.table[layers.item_layer[i][k]]);
+  }
+  dw.set_paper_space(false);
+}
+
+/// A VIEWPORT entity in paper space: `centre`, `size` on paper (mm), looking at `view_centre`
+/// (drawing units) with `view_height` drawing units across its height (DXF reference, VIEWPORT).
+void write_viewport(StringWriter& dw, const std::string& layer, int id, const Vec2& centre,
+                    const Vec2& size, const Vec2& view_centre, double view_height) {
+  dw.set_paper_space(true);
+  dw.dxfString(0, "VIEWPORT");
+  dw.handle();
+  dw.dxfHex(330, 0x1B);  // owner: dxflib's *Paper_Space block record
+  dw.dxfString(100, "AcDbEntity");
+  dw.dxfString(8, layer);
+  dw.dxfString(100, "AcDbViewport");
+  dw.coord(10, centre.x(), centre.y(), 0);
+  dw.dxfReal(40, size.x());
+  dw.dxfReal(41, size.y());
+  dw.dxfInt(68, id);  // status: on, stacking order
+  dw.dxfInt(69, id);  // 1: the paper-space view itself
+  dw.dxfReal(12, view_centre.x());
+  dw.dxfReal(22, view_centre.y());
+  dw.dxfReal(13, 0.0);
+  dw.dxfReal(23, 0.0);
+  dw.dxfReal(14, 10.0);
+  dw.dxfReal(24, 10.0);
+  dw.dxfReal(15, 10.0);
+  dw.dxfReal(25, 10.0);
+  dw.coord(16, 0, 0, 1);  // view direction
+  dw.coord(17, 0, 0, 0);  // target
+  dw.dxfReal(42, 50.0);
+  dw.dxfReal(43, 0.0);
+  dw.dxfReal(44, 0.0);
+  dw.dxfReal(45, view_height);
+  dw.dxfReal(50, 0.0);
+  dw.dxfReal(51, 0.0);
+  dw.dxfInt(72, 100);
+  dw.dxfInt(90, 32864);  // 0x8060: UCS icon off, fast zoom, grid off, not locked
+  dw.dxfString(1, "");
+  dw.dxfInt(281, 0);
+  dw.dxfInt(71, 1);
+  dw.dxfInt(74, 0);
+  dw.coord(110, 0, 0, 0);
+  dw.coord(111, 1, 0, 0);
+  dw.coord(112, 0, 1, 0);
+  dw.dxfInt(79, 0);
+  dw.dxfReal(146, 0.0);
+  dw.set_paper_space(false);
+}
+
+/// The paper space's two viewports: the sheet itself (ID 1, the whole page), and the drawing
+/// area (the page's drawable rectangle) onto model space at exactly the sheet's scale: its view
+/// height in drawing units is its height in mm times drawing units per mm.
+void write_viewports(StringWriter& dw, const LayerPlan& layers, const PageSetup& page,
+                     const DrawingUnits& model) {
+  const std::string& layer = layers.table[layers.viewport].name;
+  const Vec2 page_size(page.width_mm(), page.height_mm());
+  write_viewport(dw, layer, 1, page_size / 2, page_size, page_size / 2, page_size.y());
+  const PaperRect area = page.drawable();
+  const Vec2 centre(area.x + area.width / 2, area.y + area.height / 2);
+  write_viewport(dw, layer, 2, centre, Vec2(area.width, area.height), model.from_paper(centre),
+                 area.height * model.per_mm());
+}
+
+/// A layout name DXF accepts: `title` with the characters it forbids (< > / \ " : ; ? * | = `)
+/// as '_', at most 255 characters; "Sheet" if empty.
+std::string layout_name(const std::string& title) {
+  static constexpr std::string_view forbidden = "<>/\\\":;?*|=`";
+  std::string out;
+  for (char c : title) {
+    const auto b = static_cast<unsigned char>(c);
+    out += (b < 0x20 || forbidden.find(c) != std::string_view::npos) ? '_' : c;
+  }
+  if (out.size() > 255) out.resize(255);
+  return out.empty() ? std::string("Sheet") : out;
+}
+
+/// dxflib's OBJECTS section has one paper-space layout, "Layout1" (handle 1E) on an A3-sized
+/// default: named here after the sheet, with its paper size (groups 44, 45 in mm, 72 = 1: mm)
+/// and limits (11, 21). Replaces values in the bytes dxflib wrote, as $HANDSEED is.
+void name_the_layout(std::string& bytes, const std::string& name, const PageSetup& page) {
+  const auto replace_in = [&](std::size_t from, std::size_t to, const std::string& what,
+                              const std::string& with) {
+    const std::size_t at = bytes.find(what, from);
+    if (at == std::string::npos || at >= to)
+      throw std::logic_error("dxflib's LAYOUT object has changed: " + what);
+    bytes.replace(at, what.size(), with);
+    return with.size() - what.size();
+  };
+  const std::size_t objects = bytes.find("\nOBJECTS\n");
+  if (objects == std::string::npos) throw std::logic_error("no OBJECTS section");
+  replace_in(objects, bytes.size(), "  3\nLayout1\n", "  3\n" + name + "\n");
+  const std::size_t start = bytes.find("  0\nLAYOUT\n  5\n1E\n", objects);
+  if (start == std::string::npos) throw std::logic_error("no LAYOUT 1E");
+  std::size_t end = bytes.find("  0\n", start + 4);
+  const auto patch = [&](const std::string& what, const std::string& with) {
+    end += replace_in(start, end, what, with);
+  };
+  patch("\n 44\n0.0\n", "\n 44\n" + real(page.width_mm()) + "\n");
+  patch("\n 45\n0.0\n", "\n 45\n" + real(page.height_mm()) + "\n");
+  patch("\n 72\n0\n", "\n 72\n1\n");
+  patch("100\nAcDbLayout\n  1\nLayout1\n", "100\nAcDbLayout\n  1\n" + name + "\n");
+  patch("\n 11\n420.0\n", "\n 11\n" + real(page.width_mm()) + "\n");
+  patch("\n 21\n297.0\n", "\n 21\n" + real(page.height_mm()) + "\n");
 }
 
 }  // namespace
@@ -1081,12 +1217,19 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
   write_pass_through(dxf, dw, u, layers, options.dxf.pass_through);
   write_world(dxf, dw, painter, u, scene, layers, blocks);
   for (const Note& n : notes) painter.note(layers.table[layers.title], n.role, n.at, n.text);
+  DrawingUnits paper = u;
+  paper.metres_per_unit = 1;
+  paper.paper = true;
+  DxfPainter paper_painter(dxf, dw, style, paper);
+  write_paper(dw, paper_painter, scene, layers);
+  write_viewports(dw, layers, page, u);
   dw.sectionEnd();
   dxf.writeObjects(dw);
   dxf.writeObjectsEnd(dw);
   dw.dxfEOF();
 
   std::string& bytes = dw.bytes();
+  name_the_layout(bytes, layout_name(options.title), page);
   const std::size_t at = bytes.find(handseed_placeholder);
   bytes.replace(at, handseed_placeholder.size(), fmt::format("{:X}", dw.getNextHandle()));
   return std::move(bytes);

@@ -216,3 +216,47 @@ print("ok")
   INFO(slurp(tmp.path("out.txt")));
   CHECK(status == 0);
 }
+
+TEST_CASE("cli.plan_template.dxf_layout_is_the_pdf_sheet", "[cli]") {
+  // The WB-67 plan sheet's DXF: its paper-space layout (named after the sheet, at its paper size)
+  // holds the sheet's furniture and a viewport onto model space at exactly the sheet's scale; drawn
+  // by ezdxf's drawing add-on it shows the frame and rules where the PDF has them (within 0.5 mm;
+  // layout_vs_pdf.py), and model space holds no paper-sized furniture.
+  TempDir tmp;
+  const std::string py = ezdxf_python();
+  REQUIRE(!py.empty());
+  const RunResult r = run(tmp, {"render", source_file(kTemplate), "-o", tmp.path("t.dxf")});
+  REQUIRE(r.code == 0);
+  REQUIRE(run(tmp, {"render", source_file(kTemplate), "-o", tmp.path("t.pdf")}).code == 0);
+  // "offtrack: wrote t.dxf (A3 landscape, 1:500; ...)": the scale the viewport must show.
+  const auto colon = r.out.find(", 1:");
+  REQUIRE(colon != std::string::npos);
+  const double denominator = std::strtod(r.out.c_str() + colon + 4, nullptr);
+  tmp.write("check.py", "denominator = " + std::to_string(denominator) + R"(
+import sys, ezdxf
+doc = ezdxf.readfile(sys.argv[1])
+assert not doc.audit().has_errors
+names = [n for n in doc.layout_names() if n != "Model"]
+assert len(names) == 1, names
+layout = doc.layout(names[0])
+vp = [v for v in layout.query("VIEWPORT") if v.dxf.id == 2]
+assert len(vp) == 1
+# Metres in model space: 1 mm on paper is denominator / 1000 m.
+ratio = vp[0].dxf.view_height / vp[0].dxf.height
+assert abs(ratio - denominator / 1000) < 1e-12 * denominator, (ratio, denominator)
+kinds = {e.dxftype() for e in layout}
+assert {"LWPOLYLINE", "TEXT", "VIEWPORT"} <= kinds, kinds
+for furniture in ("C-TURN-FRAME", "C-TURN-TITLE-BLOCK", "C-TURN-SCALE-BAR", "C-TURN-VEHICLE-SKETCH"):
+    assert layout.query(f"*[layer=='{furniture}']"), furniture
+    assert not doc.modelspace().query(f"*[layer=='{furniture}']"), "furniture in model space"
+print("ok")
+)");
+  check_dxf_with_python(tmp, py);
+  const std::string cmd = py + " " + shell_quote(source_file("tests/cli/layout_vs_pdf.py")) + " " +
+                          shell_quote(tmp.path("t.dxf")) + " " + shell_quote(tmp.path("t.pdf")) +
+                          " " + shell_quote(tmp.path("side.png")) + " > " +
+                          shell_quote(tmp.path("cmp.txt")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("cmp.txt")));
+  CHECK(status == 0);
+}

@@ -12,23 +12,35 @@
 // file says the scale it was drawn for in a note on the "title" layer. Lineweights (group 370)
 // are the role's line width in mm on paper, rounded to the nearest standard DXF lineweight.
 //
-// Layers. One DXF layer per WORLD scene layer, in scene order, named after it with every
-// character other than a letter, digit, '_' or '-' replaced by '_' (and "_2", "_3", ... appended
-// if that collides, case-insensitively, with an earlier layer, "0" or "Defpoints"). Every layer
-// is colour 7, CONTINUOUS; each entity carries its role's colour, lineweight and linetype. A layer
-// named in RenderOptions::dxf_split_by_role becomes one DXF layer per role of its items, named
-// LAYER-ROLE (in order of first use), so each path of a sheet can be frozen on its own.
-// RenderOptions::dxf_blocks: a range of a world layer's items (a vehicle at one drawn position)
+// Layers. One DXF layer per scene layer, in scene order, named after it (DxfOptions::layer_prefix
+// empty) with every character other than a letter, digit, '_' or '-' replaced by '_', or (a
+// prefix, the CLI's default "C-TURN-") prefix + the name in capitals with '-' for any other
+// character: the US National CAD Standard's discipline-major-minor pattern; "_2", "_3", ... are
+// appended if a name collides, case-insensitively, with an earlier layer, "0" or "Defpoints".
+// Each layer carries a look: the colour (ACI and true colour), dash linetype, lineweight of the
+// role of its first stroked item, plotted (group 290 = 1); an entity's colour, lineweight and
+// linetype are ByLayer (256, -1, BYLAYER) wherever they equal its layer's, so restyling a layer
+// in CAD restyles its lines. A layer named in DxfOptions::split_by_role becomes one DXF layer per
+// role of its items, named LAYER-ROLE (in order of first use), so each path of a sheet can be
+// frozen on its own. Layers in DxfOptions::replaced_by_pass_through are not written.
+// DxfOptions::blocks: a range of a world layer's items (a vehicle at one drawn position)
 // becomes a BLOCK defined in its local frame (insert point at the origin, unrotated) and one
 // INSERT at the insert point with the rotation, on that layer; the items are not repeated as
 // entities. Only ranges of polylines and polygons, on layers the layout passed through item for
 // item, are blocked; anything else is drawn as plain entities.
-// RenderOptions::dxf_pass_through (a base plan's own line work) comes first, on layers named as
+// DxfOptions::pass_through (a base plan's own line work) comes first, on layers named as
 // given (made unique the same way), as LWPOLYLINEs with their bulges (arcs stay exact), colour,
 // linetype and lineweight BYLAYER.
-// PAPER layers (title block, scale bar, legend) are not written: they only make sense on the
-// sheet. Instead a "title" layer carries the title, subject (RenderOptions) and the scale note as
-// TEXT below the drawing's extent.
+// A "title" layer carries the title, subject (RenderOptions) and the scale note as TEXT below
+// the drawing's extent in model space.
+//
+// Paper space. The PAPER layers (frame, title block, legend, scale bars, vehicle sketch,
+// warnings) are written in paper space (group 67 = 1) at their paper positions in mm, as the PDF
+// shows them, in the one layout, named after RenderOptions::title ("Sheet" if none) at the page's
+// size (LAYOUT groups 44/45, mm). A VIEWPORT (ID 2) onto model space fills the page's drawable
+// area at exactly the placement's scale: its view height in drawing units is its height in mm
+// times drawing units per mm, and its view centre is the model point under its centre; ID 1 is
+// the paper-space view itself. Viewports are on a "viewport" layer that is not plotted.
 //
 // Colours. Black and white strokes become ACI 7 (drawn black on a white and white on a black CAD
 // background); any other colour is the nearest ACI colour 1-255 (AutoCAD's standard palette, by
@@ -52,8 +64,9 @@
 //                    dimension and leader lines are LINEs or LWPOLYLINEs, arrowheads SOLIDs
 //                    (DXF DIMENSION entities need blocks and styles; not worth it); halos are
 //                    left out (a mask would hide the CAD user's own plan)
-//   Hatch, role      LINEs clipped to the rings on paper (phased to the page origin, as in the
-//   hatch            other formats), mapped back to drawing units
+//   Hatch, role      a HATCH of the rings with a user-defined pattern (group 76 = 0): one family
+//   hatch            of lines at the hatch angle, its spacing in mm on paper converted to drawing
+//                    units, through the page origin (phased as in the other formats)
 // Dashed roles get a linetype "OT_<ROLE>" whose pattern is the role's dash_mm converted to drawing
 // units at the sheet's scale ($LTSCALE 1, entity linetype scale 1): plotted at that scale the
 // dashes are as long as in the PDF. An odd-length dash list is repeated once, as in SVG/Cairo.

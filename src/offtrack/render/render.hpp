@@ -21,9 +21,10 @@
 // are formatted locale-independently by Cairo. Render reads no files but the fonts, and writes
 // none.
 //
-// DXF (dxf_backend.hpp) is a CAD drawing, not a sheet: the world layers at full size in model
-// space, in metres or feet (RenderOptions::units; header $INSUNITS), paper-sized things (text,
-// dashes, arrowheads) at the placement's scale; paper layers are left out. Byte-reproducible too.
+// DXF (dxf_backend.hpp) is a CAD drawing: the world layers at full size in model space, in metres
+// or feet (RenderOptions::units; header $INSUNITS), paper-sized things (text, dashes, arrowheads)
+// at the placement's scale; the paper layers in a paper-space layout with a viewport at the
+// placement's scale. Byte-reproducible too.
 //
 // Thread safety: Cairo renders are serialised by an internal mutex (the shared FreeType faces).
 #pragma once

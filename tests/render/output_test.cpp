@@ -2,12 +2,19 @@
 // header. Sizes are compared in mm; 1 pt = 25.4/72 mm.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+#include <string>
+#include <vector>
 
 #include "demo_scene.hpp"
 #include "offtrack/base/error.hpp"
+#include "offtrack/render/png_phys.hpp"
 #include "offtrack/render/render.hpp"
 #include "tools.hpp"
 
@@ -122,6 +129,82 @@ TEST_CASE("render.output.png_pixel_size_is_paper_times_dpi") {
     CHECK(w == std::lround(210 / 25.4 * dpi));
     CHECK(h == std::lround(297 / 25.4 * dpi));
   }
+}
+
+TEST_CASE("render.output.png_says_its_dpi_in_a_phys_chunk") {
+  // PNG spec 11.3.5.3: pHYs right after IHDR, round(dpi / 0.0254) pixels per metre, unit 1; its
+  // CRC is the spec's CRC-32 (check value of "123456789": 0xCBF43926). ImageMagick's identify, when
+  // installed, reads the dpi back.
+  CHECK(offtrack::render::detail::png_crc("123456789") == 0xCBF43926ul);
+  const Scene scene = demo_scene(297, 210);
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  for (double dpi : {72.0, 200.0, 300.0}) {
+    RenderOptions opt;
+    opt.dpi = dpi;
+    const std::string png =
+        render_to_memory(scene, style_named("report"), page, pl, Format::png, opt);
+    const auto u32 = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+      return v;
+    };
+    REQUIRE(png.size() > 54);
+    CHECK(png.compare(12, 4, "IHDR") == 0);
+    CHECK(u32(33) == 9);
+    CHECK(png.compare(37, 4, "pHYs") == 0);
+    const auto ppm = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+    CHECK(u32(41) == ppm);
+    CHECK(u32(45) == ppm);
+    CHECK(png[49] == 1);
+    CHECK(u32(50) == offtrack::render::detail::png_crc(png.substr(37, 13)));
+    if (run("identify -version >/dev/null 2>&1").exit_code == 0) {
+      TempDir dir("phys");
+      const std::string file = dir.file("x.png");
+      std::ofstream(file, std::ios::binary) << png;
+      const Run r = run("identify -units PixelsPerInch -format %x " + file);
+      REQUIRE(r.exit_code == 0);
+      CHECK(std::stod(r.out) == Approx(dpi).margin(0.01));
+    }
+  }
+}
+
+TEST_CASE("render.output.svg_layers_are_inkscape_layers") {
+  // Every scene layer is a top-level <g inkscape:groupmode="layer" inkscape:label="NAME">, in
+  // scene order, with ids unique across the document; rsvg-convert still renders it.
+  const Scene scene = demo_scene(297, 210);
+  const PageSetup page = page_of("A4", Orientation::landscape);
+  const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+  const std::string svg = render_to_memory(scene, style_named("report"), page, pl, Format::svg);
+  CHECK_THAT(svg, Contains("xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\""));
+  std::vector<std::string> labels;
+  const std::regex layer_re(
+      R"re(<g inkscape:groupmode="layer" id="layer[0-9]+" inkscape:label="([^"]*)">)re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), layer_re);
+       it != std::sregex_iterator(); ++it)
+    labels.push_back((*it)[1]);
+  std::vector<std::string> want;
+  if (style_named("report").background) want.push_back("background");
+  for (const std::string& name :
+       layer_names(lay_out_checked(scene, style_named("report"), page, pl)))
+    want.push_back(name);
+  CHECK(labels == want);
+  std::vector<std::string> ids;
+  const std::regex id_re(R"re( id="([^"]+)")re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id_re); it != std::sregex_iterator();
+       ++it)
+    ids.push_back((*it)[1]);
+  std::sort(ids.begin(), ids.end());
+  CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+  // Every reference names a defined id.
+  const std::regex ref_re(R"re((?:href="#|url\(#)([^")]+))re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), ref_re); it != std::sregex_iterator();
+       ++it)
+    CHECK(std::binary_search(ids.begin(), ids.end(), std::string((*it)[1])));
+  TempDir dir("svg-layers");
+  const std::string file = dir.file("layers.svg");
+  std::ofstream(file, std::ios::binary) << svg;
+  CHECK(run("rsvg-convert -o " + dir.file("layers.png") + " " + file).exit_code == 0);
 }
 
 TEST_CASE("render.output.png_dpi_outside_range_is_an_input_error") {

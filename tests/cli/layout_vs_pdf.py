@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The DXF's paper-space layout, drawn by ezdxf's drawing add-on (matplotlib), against the PDF of
-the same sheet rastered by pdftoppm: the long straight lines of the sheet (frame, column rules,
-title-block rules: rows and columns of the raster that are dark over a third of the page or more)
-must be at the same places on paper within TOL_MM. Also writes the two rasters side by side.
+the same sheet rastered by pdftoppm: the long straight lines of the sheet (frame, the column's
+rule, title-block and legend rules: rows and columns of the raster dark over 40 % of the page)
+must be at the same places on paper within TOL_MM, each way. Also writes the two rasters side by
+side (the gallery's dxf-layout image).
 
 usage: layout_vs_pdf.py SHEET.dxf SHEET.pdf SIDE_BY_SIDE.png [DPI]
 Prints one line per matched line and "ok"; exits 1 on a mismatch.
@@ -57,19 +58,35 @@ def pdf_raster(pdf_file, dpi):
     return img.astype(float)
 
 
-def long_lines(img, axis, dpi):
-    """Positions (mm from the top/left) of rows (axis=1) or columns (axis=0) dark over a third of
-    the image's extent, merged where adjacent."""
-    dark = img < 128
-    share = dark.mean(axis=axis)
-    idx = np.nonzero(share > 1 / 3)[0]
+def long_lines(img, axis, dpi, share_min):
+    """Lines along the page: rows (axis=1) or columns (axis=0) with more than `share_min` of their
+    pixels dark, grouped where they lie within 0.5 mm (a thick or anti-aliased rule is one line).
+    Returns (position in mm from the top/left, darkest share) per line."""
+    share = (img < 160).mean(axis=axis)
+    idx = np.nonzero(share > share_min)[0]
+    gap = max(1, round(0.5 / 25.4 * dpi))
     groups = []
     for i in idx:
-        if groups and i - groups[-1][-1] <= 1:
+        if groups and i - groups[-1][-1] <= gap:
             groups[-1].append(i)
         else:
             groups.append([i])
-    return [25.4 * (np.mean(g) + 0.5) / dpi for g in groups]
+    return [(25.4 * (np.mean(g) + 0.5) / dpi, float(share[g].max())) for g in groups]
+
+
+def matched(strong, weak, name, a_name, b_name):
+    """Each line of `strong` (dark over 40 % of the page) has one of `weak` (over 20 %) within
+    TOL_MM."""
+    ok = True
+    for x, _ in strong:
+        near = min(weak, key=lambda w: abs(w[0] - x), default=None)
+        d = None if near is None else near[0] - x
+        good = d is not None and abs(d) <= TOL_MM
+        ok = ok and good
+        where = "none" if d is None else f"{near[0]:8.2f} mm ({d:+.3f} mm)"
+        print(f"{name} line at {x:8.2f} mm in the {a_name}: {b_name} {where}"
+              f"{'' if good else '  FAIL'}")
+    return ok
 
 
 def main():
@@ -82,16 +99,13 @@ def main():
     a, b = a[:rows, :cols], b[:rows, :cols]
     ok = True
     for axis, name in ((1, "horizontal"), (0, "vertical")):
-        la, lb = long_lines(a, axis, dpi), long_lines(b, axis, dpi)
-        if len(la) != len(lb) or not la:
-            print(f"{name} lines: DXF layout {['%.2f' % x for x in la]}, PDF {['%.2f' % x for x in lb]}")
+        pdf_strong, pdf_weak = long_lines(b, axis, dpi, 0.4), long_lines(b, axis, dpi, 0.2)
+        dxf_strong, dxf_weak = long_lines(a, axis, dpi, 0.4), long_lines(a, axis, dpi, 0.2)
+        if not pdf_strong:
+            print(f"no {name} lines in the PDF")
             ok = False
-            continue
-        for x, y in zip(la, lb):
-            good = abs(x - y) <= TOL_MM
-            ok = ok and good
-            print(f"{name} line at {y:8.2f} mm (PDF) {x:8.2f} mm (DXF layout): {x - y:+.3f} mm"
-                  f"{'' if good else '  FAIL'}")
+        ok = matched(pdf_strong, dxf_weak, name, "PDF", "DXF layout") and ok
+        ok = matched(dxf_strong, pdf_weak, name, "DXF layout", "PDF") and ok
     side = np.concatenate([b, np.full((rows, 20), 255.0), a], axis=1)
     plt.imsave(out, side.astype(np.uint8), cmap="gray", vmin=0, vmax=255)
     print("ok" if ok else "MISMATCH")

@@ -140,9 +140,8 @@ ab = on('notes', 'TEXT')
 assert [e.dxf.text for e in ab] == ['A', 'B']
 assert near(ab[0].dxf.insert.y, -20 - 1493 / 2048 * em) and near(ab[1].dxf.insert.y, ab[0].dxf.insert.y - 1.2 * em)
 assert all(near(e.dxf.insert.x, 0) for e in ab)
-titles = [e.plain_text() for e in on('title', 'TEXT')]
-assert 'Known scene' in titles and any('1:200' in x for x in titles), titles
-assert 'TITLE BLOCK' not in titles
+# A sheet (it has a paper layer) has its title on paper: model space holds only the drawing.
+assert not on('title', 'TEXT')
 )") == 0);
 }
 
@@ -375,6 +374,8 @@ names = [l.dxf.name for l in doc.layers]
 for n in ('a_b', 'a_b_2', '0_2', 'Title', 'title_2'):
     assert n in names, (n, names)
 assert len(on('a_b_2', 'LWPOLYLINE')) == 1 and len(on('0_2', 'LWPOLYLINE')) == 1
+# No paper layers: the scale note goes to model space, on the title layer.
+assert any('1:100' in e.plain_text() for e in on('title_2', 'TEXT'))
 )") == 0);
 }
 

@@ -1205,7 +1205,12 @@ std::string draw_with_dxf(const Layout& scene, const Scene& source, const Style&
     ext.extend(u.point(world.min));
     ext.extend(u.point(world.max));
   }
-  const std::vector<Note> notes = plan_notes(options, style, placement, per_mm, ext);
+  // A drawing with paper layers has its title and scale on the sheet (paper space); only a bare
+  // drawing gets them as notes in model space, which then holds nothing but the drawing.
+  const bool sheet =
+      std::find(layers.paper.begin(), layers.paper.end(), true) != layers.paper.end();
+  const std::vector<Note> notes =
+      sheet ? std::vector<Note>{} : plan_notes(options, style, placement, per_mm, ext);
 
   DL_Dxf dxf;
   StringWriter dw;

@@ -31,8 +31,8 @@
 // DxfOptions::pass_through (a base plan's own line work) comes first, on layers named as
 // given (made unique the same way), as LWPOLYLINEs with their bulges (arcs stay exact), colour,
 // linetype and lineweight BYLAYER.
-// A "title" layer carries the title, subject (RenderOptions) and the scale note as TEXT below
-// the drawing's extent in model space.
+// A drawing without paper layers gets a "title" layer with the title, subject (RenderOptions) and
+// the scale note as TEXT below its extent in model space; a sheet has them in paper space.
 //
 // Paper space. The PAPER layers (frame, title block, legend, scale bars, vehicle sketch,
 // warnings) are written in paper space (group 67 = 1) at their paper positions in mm, as the PDF

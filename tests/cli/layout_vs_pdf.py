@@ -27,8 +27,9 @@ TOL_MM = 0.5
 
 def layout_raster(dxf_file, dpi):
     doc = ezdxf.readfile(dxf_file)
-    names = [n for n in doc.layout_names() if n != "Model"]
-    layout = doc.layout(names[0])
+    # The sheet's layout: the paper-space layout that holds entities (dxflib adds an empty one).
+    layouts = [doc.layout(n) for n in doc.layout_names() if n != "Model"]
+    layout = max(layouts, key=len)
     w, h = layout.dxf.paper_width, layout.dxf.paper_height
     fig = plt.figure(figsize=(w / 25.4, h / 25.4), dpi=dpi)
     ax = fig.add_axes([0, 0, 1, 1])

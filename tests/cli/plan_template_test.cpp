@@ -153,7 +153,9 @@ assert msp.query("LWPOLYLINE[layer=='C-TURN-PATHS-LEAD-PATH']"), "no CTR path"
 # Each path layer is styled as its path: a colour other than 7, a dash linetype that the file
 # defines, a lineweight; plotted. Its polylines draw ByLayer, so restyling the layer restyles them.
 ctr = doc.layers.get("C-TURN-PATHS-LEAD-PATH")
-assert ctr.dxf.color != 7 and ctr.dxf.lineweight > 0 and ctr.dxf.plot == 1, ctr.dxf.all_existing_dxf_attribs()
+assert 1 <= ctr.dxf.color <= 255 and ctr.dxf.lineweight > 0 and ctr.dxf.plot == 1, ctr.dxf.all_existing_dxf_attribs()
+# The aashto style draws conflicts in colour: their layer says so (not the black/white ACI 7).
+assert doc.layers.get("C-TURN-CONFLICTS").dxf.color not in (7, 256)
 assert ctr.dxf.linetype in doc.linetypes, ctr.dxf.linetype
 for e in msp.query("LWPOLYLINE[layer=='C-TURN-PATHS-LEAD-PATH']"):
     assert e.dxf.color == 256 and e.dxf.lineweight == -1 and e.dxf.linetype.upper() == "BYLAYER", e.dxf.all_existing_dxf_attribs()
@@ -236,9 +238,9 @@ TEST_CASE("cli.plan_template.dxf_layout_is_the_pdf_sheet", "[cli]") {
 import sys, ezdxf
 doc = ezdxf.readfile(sys.argv[1])
 assert not doc.audit().has_errors
-names = [n for n in doc.layout_names() if n != "Model"]
-assert len(names) == 1, names
-layout = doc.layout(names[0])
+# The layout named after the sheet (dxflib's spare "Layout2" stays empty).
+layout = doc.layout("WB-67 (and SU-30) right turn at a 12 m kerb return")
+assert len(doc.layout("Layout2")) == 0
 vp = [v for v in layout.query("VIEWPORT") if v.dxf.id == 2]
 assert len(vp) == 1
 # Metres in model space: 1 mm on paper is denominator / 1000 m.

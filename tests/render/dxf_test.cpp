@@ -301,7 +301,8 @@ for n in ('C-TURN-PATHS-LEAD-PATH', 'C-TURN-PATHS-CURVE', 'C-TURN-MARKS', 'C-TUR
     assert n in names, (n, names)
 for l in doc.layers:
     assert l.dxf.linetype in doc.linetypes, (l.dxf.name, l.dxf.linetype)
-    assert l.dxf.plot == 1, l.dxf.name
+    # Every layer plots but the viewports' (and AutoCAD's Defpoints, which ezdxf adds).
+    assert l.dxf.plot == (0 if l.dxf.name in ('C-TURN-VIEWPORT', 'Defpoints') else 1), l.dxf.name
 ctr = doc.layers.get('C-TURN-PATHS-LEAD-PATH')
 assert ctr.dxf.color == lead_aci and ctr.dxf.lineweight == lead_lw, (ctr.dxf.color, ctr.dxf.lineweight)
 assert ctr.dxf.linetype == 'OT_lead_path' and len(doc.linetypes.get('OT_lead_path').pattern_tags.tags) > 0

@@ -248,7 +248,7 @@ ratio = vp[0].dxf.view_height / vp[0].dxf.height
 assert abs(ratio - denominator / 1000) < 1e-12 * denominator, (ratio, denominator)
 kinds = {e.dxftype() for e in layout}
 assert {"LWPOLYLINE", "TEXT", "VIEWPORT"} <= kinds, kinds
-for furniture in ("C-TURN-FRAME", "C-TURN-TITLE-BLOCK", "C-TURN-SCALE-BAR", "C-TURN-VEHICLE-SKETCH"):
+for furniture in ("C-TURN-FRAME", "C-TURN-TITLE-BLOCK", "C-TURN-SCALE-BAR", "C-TURN-LEGEND"):
     assert layout.query(f"*[layer=='{furniture}']"), furniture
     assert not doc.modelspace().query(f"*[layer=='{furniture}']"), "furniture in model space"
 print("ok")

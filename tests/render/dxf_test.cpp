@@ -1,5 +1,6 @@
 // The DXF backend, read back with a real reader: ezdxf (python3-ezdxf), including its auditor.
 // Lengths in the file are drawing units: metres, or feet (1 ft = 0.3048 m) for Units::ft.
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -106,16 +107,22 @@ assert doc.header['$INSUNITS'] == 6, doc.header['$INSUNITS']
 assert doc.header['$MEASUREMENT'] == 1
 for name in ('paths', 'marks', 'my_layer_1', 'title'):
     assert name in doc.layers, name
-assert 'sheet' not in doc.layers, 'paper layers are not written'
+# The paper layer is in paper space (the layout named after the title), never in model space.
 assert not [e for e in msp if e.dxf.layer == 'sheet']
+psp = doc.layout('Known scene')
+assert [e for e in psp if e.dxf.layer == 'sheet' and e.dxftype() == 'LWPOLYLINE'], 'no title block line'
 lead = on('paths', 'LWPOLYLINE')
 assert len(lead) == 2, len(lead)
 pts = list(lead[0].get_points('xy'))
 want = [(3, 7), (13, 7), (13.5, -2.25)]
 assert len(pts) == 3 and all(near(p[0], w[0]) and near(p[1], w[1]) for p, w in zip(pts, want)), pts
 assert not lead[0].closed and lead[1].closed
-assert lead[0].dxf.linetype == 'OT_lead_path', lead[0].dxf.linetype
-assert lead[0].dxf.lineweight == 18, lead[0].dxf.lineweight
+# The layer carries its first stroked role's look; that role's entities draw ByLayer.
+paths = doc.layers.get('paths')
+assert paths.dxf.linetype == 'OT_lead_path', paths.dxf.linetype
+assert paths.dxf.lineweight == 18 and paths.dxf.plot == 1, paths.dxf.lineweight
+assert lead[0].dxf.linetype == 'BYLAYER' and lead[0].dxf.lineweight == -1, lead[0].dxf.linetype
+assert lead[0].dxf.color == 256, lead[0].dxf.color
 c = on('marks', 'CIRCLE')
 assert len(c) == 1 and near(c[0].dxf.radius, 2.5) and near(c[0].dxf.center.x, -4), c
 a = on('marks', 'ARC')
@@ -133,9 +140,8 @@ ab = on('notes', 'TEXT')
 assert [e.dxf.text for e in ab] == ['A', 'B']
 assert near(ab[0].dxf.insert.y, -20 - 1493 / 2048 * em) and near(ab[1].dxf.insert.y, ab[0].dxf.insert.y - 1.2 * em)
 assert all(near(e.dxf.insert.x, 0) for e in ab)
-titles = [e.plain_text() for e in on('title', 'TEXT')]
-assert 'Known scene' in titles and any('1:200' in x for x in titles), titles
-assert 'TITLE BLOCK' not in titles
+# A sheet (it has a paper layer) has its title on paper: model space holds only the drawing.
+assert not on('title', 'TEXT')
 )") == 0);
 }
 
@@ -174,17 +180,21 @@ TEST_CASE("render.dxf.demo_scene_passes_the_audit_in_every_style") {
 for name in ('envelope', 'paths', 'marks', 'dimensions', 'vehicle', 'title'):
     assert name in doc.layers, name
 kinds = {e.dxftype() for e in msp}
-for k in ('LWPOLYLINE', 'CIRCLE', 'ARC', 'TEXT', 'LINE', 'SOLID'):
+for k in ('LWPOLYLINE', 'CIRCLE', 'ARC', 'TEXT', 'LINE', 'SOLID', 'HATCH'):
     assert k in kinds, (k, kinds)
 labels = [e.plain_text() for e in on('labels', 'TEXT')]  # dimension text: layer labels
 assert 'R 12.80 m' in labels and '8.50 m' in labels, labels
-# The envelope's Hatch item (1 mm at 1:200 = 0.2 m apart) stays inside its 3 x 2 m rectangle at
-# (-6, -12); the draft style also hatches the whole envelope polygon.
-hatch = [e for e in on('envelope', 'LINE')]
-assert hatch
-for e in hatch if style != 'draft' else []:
-    for p in (e.dxf.start, e.dxf.end):
-        assert -7.5 - 1e-9 <= p.x <= -4.5 + 1e-9 and -13 - 1e-9 <= p.y <= -11 + 1e-9, p
+# The envelope's Hatch item is one HATCH entity with a user-defined pattern: one family of lines
+# 1 mm apart at 1:200 (0.2 m), its boundary the 3 x 2 m rectangle at (-6, -12); the draft style
+# also hatches the whole envelope polygon.
+hatches = [h for h in on('envelope', 'HATCH') if h.dxf.solid_fill == 0]
+assert hatches and all(h.dxf.pattern_type == 0 for h in hatches), [h.dxf.pattern_type for h in hatches]
+box = [h for h in hatches if all(-7.5 - 1e-9 <= v.x <= -4.5 + 1e-9 and -13 - 1e-9 <= v.y <= -11 + 1e-9
+                                 for path in h.paths for e in path.edges for v in (e.start, e.end))]
+assert len(box) == 1, len(box)
+lines = box[0].pattern.lines
+assert len(lines) == 1 and near(math.hypot(*lines[0].offset), 0.2, 1e-12), [l.offset for l in lines]
+assert not on('envelope', 'LINE'), 'hatching is a HATCH, not exploded lines'
 )") == 0);
   }
   // A dark-stroked style writes black as ACI 7; the report style's colours carry true colour.
@@ -265,6 +275,89 @@ TEST_CASE("render.dxf.aci_palette_matches_ezdxf") {
   }
 }
 
+TEST_CASE("render.dxf.layer_table_ncs_names_and_bylayer") {
+  // With a prefix, layer names follow the NCS pattern; each layer has the look of its role
+  // (colour, dash linetype defined in the file, lineweight, plotted) and entities of that role
+  // are ByLayer in all three, while an item of another role on the same layer keeps its own.
+  TempDir dir("dxf-ncs");
+  const Scene scene = known_scene();
+  const PageSetup page = a4();
+  const Style style = style_named("aashto");
+  RenderOptions opt;
+  opt.dxf.layer_prefix = "C-TURN-";
+  opt.dxf.split_by_role = {"paths"};
+  const std::string path = dir.file("ncs.dxf");
+  render_file(scene, style, page,
+              place_centred(world_bounds(scene), Scale::metric(200), page.drawable()), Format::dxf,
+              path, opt);
+  const RoleStyle& lead = style.role("lead_path");
+  const int lead_aci = offtrack::render::detail::nearest_aci(lead.stroke);
+  const int lead_lw = offtrack::render::detail::dxf_lineweight(lead.line_width_mm);
+  CHECK(check_dxf(path, "lead_aci, lead_lw = " + std::to_string(lead_aci) + ", " +
+                            std::to_string(lead_lw) + R"(
+names = [l.dxf.name for l in doc.layers]
+for n in ('C-TURN-PATHS-LEAD-PATH', 'C-TURN-PATHS-CURVE', 'C-TURN-MARKS', 'C-TURN-MY-LAYER-1',
+          'C-TURN-NOTES', 'C-TURN-TITLE'):
+    assert n in names, (n, names)
+for l in doc.layers:
+    assert l.dxf.linetype in doc.linetypes, (l.dxf.name, l.dxf.linetype)
+    # Every layer plots but the viewports' (and AutoCAD's Defpoints, which ezdxf adds).
+    assert l.dxf.plot == (0 if l.dxf.name in ('C-TURN-VIEWPORT', 'Defpoints') else 1), l.dxf.name
+ctr = doc.layers.get('C-TURN-PATHS-LEAD-PATH')
+assert ctr.dxf.color == lead_aci and ctr.dxf.lineweight == lead_lw, (ctr.dxf.color, ctr.dxf.lineweight)
+assert ctr.dxf.linetype == 'OT_lead_path' and len(doc.linetypes.get('OT_lead_path').pattern_tags.tags) > 0
+e = on('C-TURN-PATHS-LEAD-PATH', 'LWPOLYLINE')
+assert len(e) == 1 and e[0].dxf.color == 256 and e[0].dxf.lineweight == -1 and e[0].dxf.linetype == 'BYLAYER'
+# The marks layer takes its first item's look (the turn centre): that circle is ByLayer.
+c = on('C-TURN-MARKS', 'CIRCLE')
+assert len(c) == 1 and c[0].dxf.color == 256 and c[0].dxf.lineweight == -1, c[0].dxf.all_existing_dxf_attribs()
+)") == 0);
+  CHECK_THROWS_AS(check_dxf_layer_prefix("C:TURN", "--dxf-layer-prefix"), offtrack::InputError);
+  CHECK_THROWS_AS(check_dxf_layer_prefix("C TURN", "--dxf-layer-prefix"), offtrack::InputError);
+  CHECK_THROWS_AS(check_dxf_layer_prefix(std::string(65, 'C'), "k"), offtrack::InputError);
+  CHECK_NOTHROW(check_dxf_layer_prefix("C-TURN-", "k"));
+  CHECK_NOTHROW(check_dxf_layer_prefix("", "k"));
+}
+
+TEST_CASE("render.dxf.paper_space_layout_and_viewport_at_the_sheet_scale") {
+  // Paper space holds the paper layers at their paper positions (mm) in a layout named after the
+  // title, at the paper size; a viewport onto model space shows the drawable area at exactly the
+  // sheet's scale: view height (drawing units) / viewport height (mm) = 1 / mm_per_m (metres) or
+  // 1 / (mm_per_m * 0.3048) (feet), and its view centre maps to the viewport's centre.
+  TempDir dir("dxf-paper");
+  for (Units units : {Units::m, Units::ft}) {
+    const std::string path = render_known(dir, units, style_named("aashto"));
+    const PageSetup page = a4();
+    const Scene scene = known_scene();
+    const Placement pl = place_centred(world_bounds(scene), Scale::metric(200), page.drawable());
+    const PaperRect area = page.drawable();
+    const Vec2 c(area.x + area.width / 2, area.y + area.height / 2);
+    const double mpu = offtrack::metres_per(units);
+    const Vec2 view = (pl.world_origin + (c - pl.paper_origin) / pl.scale.mm_per_m()) / mpu;
+    CHECK(
+        check_dxf(path, fmt::format("mpu, vx, vy, cx, cy, w, h = {}, {}, {}, {}, {}, {}, {}\n", mpu,
+                                    view.x(), view.y(), c.x(), c.y(), area.width, area.height) +
+                            R"(
+layout = doc.layout('Known scene')
+assert near(layout.dxf.paper_width, 297) and near(layout.dxf.paper_height, 210), (layout.dxf.paper_width, layout.dxf.paper_height)
+vps = sorted(layout.query('VIEWPORT'), key=lambda v: v.dxf.id)
+assert [v.dxf.id for v in vps] == [1, 2], [v.dxf.id for v in vps]
+v = vps[1]
+assert near(v.dxf.center.x, cx) and near(v.dxf.center.y, cy), v.dxf.center
+assert near(v.dxf.width, w) and near(v.dxf.height, h)
+# The sheet's scale, 1:200: 1 mm on paper is 0.2 m of model space.
+assert near(v.dxf.view_height / v.dxf.height, 0.2 / mpu, 1e-12), v.dxf.view_height / v.dxf.height
+assert near(v.dxf.view_center_point.x, vx, 1e-9) and near(v.dxf.view_center_point.y, vy, 1e-9), v.dxf.view_center_point
+assert not doc.layers.get(v.dxf.layer).dxf.plot == 1, 'the viewport border is not plotted'
+# The title block's line and text, where the scene put them on paper (mm).
+line = [e for e in layout if e.dxf.layer == 'sheet' and e.dxftype() == 'LWPOLYLINE'][0]
+pts = list(line.get_points('xy'))
+assert near(pts[0][0], 10) and near(pts[0][1], 10) and near(pts[1][0], 100), pts
+assert 'TITLE BLOCK' in [e.plain_text() for e in layout.query('TEXT')]
+)") == 0);
+  }
+}
+
 TEST_CASE("render.dxf.layer_names_stay_unique") {
   TempDir dir("dxf-names");
   Scene s;
@@ -282,6 +375,8 @@ names = [l.dxf.name for l in doc.layers]
 for n in ('a_b', 'a_b_2', '0_2', 'Title', 'title_2'):
     assert n in names, (n, names)
 assert len(on('a_b_2', 'LWPOLYLINE')) == 1 and len(on('0_2', 'LWPOLYLINE')) == 1
+# No paper layers: the scale note goes to model space, on the title layer.
+assert any('1:100' in e.plain_text() for e in on('title_2', 'TEXT'))
 )") == 0);
 }
 
@@ -336,7 +431,7 @@ TEST_CASE("render.dxf.demo_scene_in_every_style") {
 for layer in ('envelope', 'paths', 'marks', 'dimensions', 'vehicle'):
     assert layer in doc.layers, layer
     assert [e for e in msp if e.dxf.layer == layer], 'no entities on ' + layer
-assert 'sheet' not in doc.layers, 'paper layers are not written'
+assert not [e for e in msp if e.dxf.layer == 'sheet'], 'paper layers are not in model space'
 )") == 0);
     CHECK(slurp(path) == slurp(again));
     if (const char* out = std::getenv("OFFTRACK_DEMO_DIR")) {

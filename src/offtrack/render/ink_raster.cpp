@@ -1,0 +1,154 @@
+// The placer's ink raster. See ink_raster.hpp.
+#include "offtrack/render/ink_raster.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "offtrack/render/cairo_painter.hpp"
+
+namespace offtrack::render::detail {
+
+namespace {
+
+/// `in` moved by `s` cells (s > 0: towards higher columns), ORed into `out`; cells moved off
+/// either end are dropped.
+void or_shifted(const std::uint64_t* in, std::uint64_t* out, int words, int s) {
+  if (s == 0) {
+    for (int w = 0; w < words; ++w) out[w] |= in[w];
+    return;
+  }
+  const int n = std::abs(s), q = n >> 6, r = n & 63;
+  for (int w = 0; w < words; ++w) {
+    // Cell c of out comes from cell c - s of in.
+    const int src = s > 0 ? w - q : w + q;
+    std::uint64_t v = 0;
+    if (src >= 0 && src < words) v = s > 0 ? in[src] << r : in[src] >> r;
+    if (r != 0) {
+      const int next = s > 0 ? src - 1 : src + 1;  // the word whose bits spill over
+      if (next >= 0 && next < words) v |= s > 0 ? in[next] >> (64 - r) : in[next] << (64 - r);
+    }
+    out[w] |= v;
+  }
+}
+
+}  // namespace
+
+InkRaster::InkRaster(int width, int height, double px_per_mm)
+    : width_(std::max(width, 0)),
+      height_(std::max(height, 0)),
+      words_((std::max(width, 0) + 63) / 64),
+      px_per_mm_(px_per_mm),
+      bits_(static_cast<std::size_t>(words_) * static_cast<std::size_t>(height_), 0) {}
+
+void InkRaster::clear() {
+  std::fill(bits_.begin(), bits_.end(), 0);
+}
+
+void InkRaster::trim(std::uint64_t* r) const {
+  if (words_ > 0 && (width_ & 63) != 0) r[words_ - 1] &= (std::uint64_t{1} << (width_ & 63)) - 1;
+}
+
+void InkRaster::dilate(double radius_px) {
+  const int reach = static_cast<int>(std::ceil(radius_px));
+  if (!(reach >= 0) || width_ == 0) return;
+  // half[dy + reach]: the largest dx with dx^2 + dy^2 <= r^2 (+1e-9 for a radius of whole
+  // cells), or -1 when the disc misses row dy.
+  std::vector<int> half(static_cast<std::size_t>(2 * reach + 1), -1);
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = 0; dx <= reach; ++dx)
+      if (dx * dx + dy * dy <= radius_px * radius_px + 1e-9) half[dy + reach] = dx;
+  std::vector<std::uint64_t> out(bits_.size(), 0);
+  for (int v = 0; v < height_; ++v) {
+    std::uint64_t* o = out.data() + static_cast<std::size_t>(v) * words_;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      const int y = v - dy, hw = half[dy + reach];
+      if (hw < 0 || y < 0 || y >= height_) continue;
+      for (int s = -hw; s <= hw; ++s) or_shifted(row(y), o, words_, s);
+    }
+    trim(o);
+  }
+  bits_ = std::move(out);
+}
+
+void InkRaster::or_row(int y, const std::vector<std::uint64_t>& columns) {
+  std::uint64_t* r = row(y);
+  for (int w = 0; w < words_; ++w) r[w] |= columns[w];
+  trim(r);
+}
+
+void InkRaster::fill_row(int y) {
+  std::uint64_t* r = row(y);
+  std::fill(r, r + words_, ~std::uint64_t{0});
+  trim(r);
+}
+
+bool InkRaster::any(int x0, int y0, int x1, int y1) const {
+  const int w0 = x0 >> 6, w1 = x1 >> 6;
+  const std::uint64_t first = ~std::uint64_t{0} << (x0 & 63);
+  const std::uint64_t last =
+      (x1 & 63) == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << ((x1 & 63) + 1)) - 1;
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint64_t* r = row(y);
+    if (w0 == w1) {
+      if (r[w0] & first & last) return true;
+      continue;
+    }
+    if ((r[w0] & first) || (r[w1] & last)) return true;
+    for (int w = w0 + 1; w < w1; ++w)
+      if (r[w]) return true;
+  }
+  return false;
+}
+
+InkRaster rasterize_ink(const std::vector<LaidLayer>& layers, const Style& style,
+                        const PageSetup& page, const Placement& placement, double px_per_mm,
+                        double dark_below, int band_rows) {
+  const double w = page.width_mm(), h = page.height_mm();
+  InkRaster r(static_cast<int>(std::ceil(w * px_per_mm)),
+              static_cast<int>(std::ceil(h * px_per_mm)), px_per_mm);
+  if (r.width() == 0 || r.height() == 0) return r;
+  const int band = std::clamp(band_rows, 1, r.height());
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, r.width(), band));
+  check(cairo_surface_status(surface.get()), "image surface");
+  // The whole page's extents in user space, as Cairo reports a page-sized surface's clip (the
+  // inverse scale applied to its size in pixels): far arcs are judged against the page, whatever
+  // band is drawn.
+  const double inverse = 1 / px_per_mm;
+  const UserBox view{0, 0, r.width() * inverse, r.height() * inverse};
+  const FontOptions fo = font_options();
+  const double limit = dark_below * 255.0;
+  for (int y0 = 0; y0 < r.height(); y0 += band) {
+    {
+      Context cr(cairo_create(surface.get()));
+      check(cairo_status(cr.get()), "context");
+      cairo_set_source_rgb(cr.get(), 1, 1, 1);
+      cairo_paint(cr.get());
+      // Device pixel (x, y - y0) is the page's (x, y): a shift by whole pixels, so every band
+      // is drawn exactly as that part of a page-sized surface would be.
+      cairo_translate(cr.get(), 0, -y0);
+      cairo_scale(cr.get(), px_per_mm, px_per_mm);
+      cairo_set_font_options(cr.get(), fo.get());
+      paint_layers(cr.get(), layers, style, h, placement, Paint::ink, view);
+      check(cairo_status(cr.get()), "drawing");
+    }
+    cairo_surface_flush(surface.get());
+    const unsigned char* data = cairo_image_surface_get_data(surface.get());
+    const int stride = cairo_image_surface_get_stride(surface.get());
+    const int rows = std::min(band, r.height() - y0);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < r.width(); ++x) {
+        std::uint32_t px;
+        std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
+        const double lum =
+            0.299 * ((px >> 16) & 0xff) + 0.587 * ((px >> 8) & 0xff) + 0.114 * (px & 0xff);
+        if (lum < limit) r.set(x, y0 + y);
+      }
+  }
+  return r;
+}
+
+}  // namespace offtrack::render::detail

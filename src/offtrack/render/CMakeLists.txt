@@ -4,13 +4,19 @@ if(NOT TARGET PkgConfig::DXFLIB)
 endif()
 set(OFFTRACK_RENDER_SOURCES
     cairo_backend.cpp
+    cairo_painter.cpp
     colour.cpp
     colour_map.cpp
     contour.cpp
     dxf_backend.cpp
     far_arc.cpp
+    ink_raster.cpp
+    label_candidates.cpp
+    label_grid.cpp
+    layer_selection.cpp
     layout.cpp
     paper.cpp
+    placer.cpp
     plot.cpp
     plot_contour.cpp
     render.cpp
@@ -18,6 +24,7 @@ set(OFFTRACK_RENDER_SOURCES
     scene.cpp
     style.cpp
     math_text.cpp
+    text_block.cpp
     text_metrics.cpp)
 offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR} ${OFFTRACK_RENDER_SOURCES})
 add_library(offtrack_render STATIC ${OFFTRACK_RENDER_SOURCES})
@@ -30,4 +37,5 @@ target_link_libraries(offtrack_render PUBLIC offtrack::base offtrack::geom
                                               PkgConfig::DXFLIB $<BUILD_INTERFACE:offtrack_warnings>)
 target_compile_definitions(offtrack_render PRIVATE OFFTRACK_FONT_DIR="${OFFTRACK_FONT_DIR}")
 offtrack_precompile(offtrack_render <fmt/format.h> <Eigen/Core> <string> <vector>)
-offtrack_install_headers(render)
+offtrack_install_headers(render INTERNAL cairo_painter.hpp ink_raster.hpp label_candidates.hpp
+                                       label_grid.hpp placer.hpp text_block.hpp)

@@ -11,8 +11,8 @@
 // arrowheads stay on the dimension's layer; its label goes to the layer `labels` (kLabelsLayer);
 // leaders drawn by the placer go to `dimensions` (kDimensionsLayer); both are created (after the
 // scene's layers, in the space of the item that needs them) when the scene lacks them. The layer
-// selection of a render (LayerSelection) filters the laid-out layers, so labels are placed the same
-// whatever is shown.
+// selection of a render (layer_selection.hpp) filters the laid-out layers, so labels are placed the
+// same whatever is shown.
 //
 // The label placer. Movable labels (every dimension label unless the Dimension is not `movable`;
 // Text with `movable`) are placed after all other ink is known, in scene order, where their ink
@@ -118,23 +118,7 @@ struct Layout {
 Layout lay_out(const Scene& scene, const Style& style, const PageSetup& page,
                const Placement& placement);
 
-/// The names of the layers of `layout`, in draw order.
-std::vector<std::string> layer_names(const Layout& layout);
-
 /// Whether a halo may be drawn over ink of `role`: not over vehicles and wheel paths.
 bool halo_may_cover(const std::string& role);
-
-/// Which layers to draw: all but `hide`, or only `only` when it is non-empty.
-struct LayerSelection {
-  std::vector<std::string> only, hide;
-  bool empty() const { return only.empty() && hide.empty(); }
-};
-
-/// Keeps the layers `selection` asks for. Throws InputError (at `key`) naming an unknown layer
-/// and listing the known ones.
-void select_layers(Layout& layout, const LayerSelection& selection, const std::string& key);
-
-/// Splits "a,b,c" into names (empty parts dropped).
-std::vector<std::string> split_layer_list(const std::string& list);
 
 }  // namespace offtrack::render

@@ -34,6 +34,7 @@
 
 #include "offtrack/base/error.hpp"
 #include "offtrack/base/units.hpp"
+#include "offtrack/render/layer_selection.hpp"
 #include "offtrack/render/layout.hpp"
 #include "offtrack/render/paper.hpp"
 #include "offtrack/render/scale.hpp"

@@ -1,0 +1,178 @@
+// The label placer. See placer.hpp and layout.hpp.
+//
+// Cost. A label has thousands of candidates (4 000 - 5 400 for a radius label: every 1 mm along
+// the leader at every angle), and almost all of them are covered. Each test asks only as much as
+// its decision needs: the first free candidate only "any ink under this glyph?" (label_grid.hpp
+// walks the inked cells of the glyph's box and stops at the first one inside), a leader only
+// "more than 40 cells?", and the search for the least-covered candidate stops counting a
+// candidate once it cannot beat the best so far. The choices (and the counts reported) are those
+// of counting every cell of every candidate.
+#include "offtrack/render/placer.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "offtrack/render/ink_raster.hpp"
+#include "offtrack/render/label_grid.hpp"
+
+namespace offtrack::render::detail {
+
+namespace {
+
+constexpr double kHaloPadMm = 0.5;   // halo beyond the label's ink
+constexpr double kLabelGapMm = 0.5;  // placed labels keep this far from each other (plus cells)
+constexpr int kBlocked = 100000;     // a leader into a label or out of the drawing area
+constexpr int kLeaderInk = 40;       // cells of line work a leader may cross and still be free
+
+/// A turning radial's leader and arrowhead (paper mm), in `role`, on its layer.
+void radial_lines_for(Layout& out, const Radial& rd, double angle, const std::string& role) {
+  const Vec2 u = geom::unit(angle), tip = rd.centre + rd.radius * u;
+  out.layers[rd.layer].items.push_back(LaidItem{
+      PaperStroke{{rd.centre, tip - 0.5 * rd.arrow * u}, false, false}, role, rd.obstacle});
+  out.layers[rd.layer].items.push_back(
+      LaidItem{PaperFill{arrowhead(tip, u, rd.arrow), false}, role, rd.obstacle});
+}
+
+bool halo_clear(const Grid& protect, const Rect& bounds, const Pose& pose) {
+  const Rect r{bounds.x0 - kHaloPadMm, bounds.y0 - kHaloPadMm, bounds.x1 + kHaloPadMm,
+               bounds.y1 + kHaloPadMm};
+  return protect.clear_under(r, pose);
+}
+
+}  // namespace
+
+void place_labels(const std::vector<Pending>& pending, Layout& out, const Style& style,
+                  const PageSetup& page, const Placement& placement) {
+  if (pending.empty()) return;
+  const double dark = 0.7, faint = 0.97;
+  Grid blocked(rasterize_ink(out.layers, style, page, placement, kPlacerPxPerMm, dark),
+               page.height_mm());
+  blocked.dilate(kLabelClearanceMm);
+  blocked.block_outside(page.drawable());
+  std::vector<LaidLayer> keep_visible;
+  for (const LaidLayer& l : out.layers) {
+    LaidLayer k{l.name, l.space, {}};
+    for (const LaidItem& it : l.items)
+      if (it.obstacle && !halo_may_cover(it.role)) k.items.push_back(it);
+    keep_visible.push_back(std::move(k));
+  }
+  const Grid protect(rasterize_ink(keep_visible, style, page, placement, kPlacerPxPerMm, faint),
+                     page.height_mm());
+
+  Grid placed = protect;  // ink of the labels placed so far (dilated), for leaders' lines
+  placed.clear();
+  Grid outside = placed;  // beyond the drawable area: no leader reaches the frame or margins
+  outside.block_outside(page.drawable());
+  outside.dilate(kLabelClearanceMm);
+  for (const Pending& p : pending) {
+    const auto radial_crosses = [&](const Candidate& c) {
+      if (!p.radial) return false;
+      const Vec2 tip = p.radial->centre + p.radial->radius * geom::unit(c.angle);
+      const auto [r, pose] = Grid::segment(p.radial->centre, tip, 0.2);
+      return !placed.clear_under(r, pose);
+    };
+    // Cells of the label's ink too close to other ink, plus kBlocked when a turning leader runs
+    // through a label placed before; exact below `limit`, >= limit otherwise.
+    const auto cost = [&](const Candidate& c, int limit) {
+      int n = 0;
+      for (const Rect& r : p.block.ink) {
+        n += blocked.covered(r, c.pose, limit - n);
+        if (n >= limit) return n;
+      }
+      if (radial_crosses(c)) n += kBlocked;
+      return n;
+    };
+    // A leader may cross some line work (it is a line itself), but never a label placed before
+    // or the edge of the drawing area (kBlocked); exact below `limit`, >= limit otherwise.
+    const auto leader_cost = [&](const Candidate& c, int limit) {
+      int n = 0;
+      for (const auto& pl : c.leaders)
+        for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
+          const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], 0.1);
+          n += blocked.covered(r, pose, limit - n);
+          if (n >= limit) return n;
+          const auto [wide, wide_pose] = Grid::segment(pl[i], pl[i + 1], kLabelGapMm);
+          if (!placed.clear_under(wide, wide_pose) || !outside.clear_under(wide, wide_pose))
+            return kBlocked;
+        }
+      return n;
+    };
+    const Candidate* chosen = nullptr;
+    LabelFit fit = LabelFit::clear;
+    int covered = 0;
+    // 1. The first free candidate (preference order), leaders allowed only if their own line
+    // is mostly clear too.
+    for (const Candidate& c : p.candidates) {
+      if (cost(c, 1) != 0) continue;
+      if (c.is_leader && leader_cost(c, kLeaderInk + 1) > kLeaderInk) continue;
+      chosen = &c;
+      fit = c.is_leader ? LabelFit::leader : LabelFit::clear;
+      break;
+    }
+    bool halo = false;
+    if (!chosen) {
+      // 2. The least-covered candidate whose halo hides no protected ink; else 3. the least
+      // covered one, without a halo. A candidate that can beat neither is not counted out.
+      const Candidate* best_halo = nullptr;
+      const Candidate* best = nullptr;
+      int best_halo_cost = 0, best_cost = 0;
+      for (const Candidate& c : p.candidates) {
+        const int limit = best && best_halo ? std::max(best_cost, best_halo_cost) : INT_MAX;
+        int k = cost(c, limit);
+        if (k >= limit) continue;
+        // A leader into a label or out of the drawing area only as a last resort.
+        if (leader_cost(c, kBlocked) >= kBlocked) k += kBlocked;
+        if (!best || k < best_cost) best = &c, best_cost = k;
+        if (best_halo && k >= best_halo_cost) continue;
+        if (protect.clear_under(p.block.bounds, c.pose) &&
+            halo_clear(protect, p.block.bounds, c.pose))
+          best_halo = &c, best_halo_cost = k;
+      }
+      if (best_halo) {
+        chosen = best_halo, halo = true, fit = LabelFit::halo, covered = best_halo_cost;
+      } else {
+        chosen = best, fit = LabelFit::overlapping, covered = best_cost;
+      }
+    }
+    if (p.radial) {
+      radial_lines_for(out, *p.radial, chosen->angle, p.role);
+      const Vec2 tip = p.radial->centre + p.radial->radius * geom::unit(chosen->angle);
+      const auto [r, pose] = Grid::segment(p.radial->centre, tip, kLabelClearanceMm);
+      blocked.mark(r, pose);
+    }
+    LaidLayer& labels = out.layers[p.label_layer];
+    if (halo)
+      labels.items.push_back(LaidItem{
+          PaperFill{rect_ring(p.block.bounds, chosen->pose, kHaloPadMm), true}, p.role, false});
+    emit_block(labels, p.block, chosen->pose, p.role);
+    for (const auto& pl : chosen->leaders) {
+      out.layers[p.leader_layer].items.push_back(
+          LaidItem{PaperStroke{pl, false, true}, p.role, true});
+      for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
+        const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], kLabelClearanceMm);
+        blocked.mark(r, pose);
+      }
+    }
+    // Later labels keep off this one.
+    const double pad = kLabelGapMm + kLabelClearanceMm;
+    for (const Rect& r : p.block.ink) {
+      blocked.mark(Rect{r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad}, chosen->pose);
+      placed.mark(Rect{r.x0 - 0.3, r.y0 - 0.3, r.x1 + 0.3, r.y1 + 0.3}, chosen->pose);
+    }
+    std::string text;
+    for (const auto& l : p.block.lines) text += (text.empty() ? "" : "\n") + l.text;
+    out.labels.push_back(LabelReport{text, fit, covered});
+    if (std::getenv("OFFTRACK_DEBUG_LABELS"))
+      std::fprintf(stderr, "label '%s': %s, %d cells covered, %zu candidates\n", text.c_str(),
+                   fit == LabelFit::clear    ? "clear"
+                   : fit == LabelFit::leader ? "leader"
+                   : fit == LabelFit::halo   ? "halo"
+                                             : "overlapping",
+                   covered, p.candidates.size());
+  }
+}
+
+}  // namespace offtrack::render::detail

@@ -131,12 +131,13 @@ int run(const RenderArgs& a) {
     choices.plan = plan_request(a.plan, t.plan ? &*t.plan : nullptr, t.units);
     if (a.plan_layers) choices.plan->pass_through = true;
   }
-  // A bad page or DPI fails before the work, and so does a job over the work caps.
-  if (format == render::Format::png)
-    render::validate_dpi(a.dpi, compose::sheet_page(t, choices), "--dpi");
+  // A bad page or DPI fails before the work, and so does a job over the work caps. The page is
+  // computed here, once, and the sheet is built on it.
+  const render::PageSetup page = compose::sheet_page(t, choices);
+  if (format == render::Format::png) render::validate_dpi(a.dpi, page, "--dpi");
   check_job(t.vehicle.vehicle, t.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
             "--tolerance");
-  const compose::Sheet sheet = compose::build_sheet(t, style, choices);
+  const compose::Sheet sheet = compose::build_sheet(t, style, choices, page);
 
   report_events(sheet.trajectory, t.units);
   const double to_m = metres_per(t.units);

@@ -186,9 +186,7 @@ std::string sheet_style_path(const io::TemplateFile& t, const std::optional<io::
 }
 
 Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
-                  const SheetChoices& choices) {
-  const render::PageSetup page = sheet_page(t, choices);
-
+                  const SheetChoices& choices, const render::PageSetup& page) {
   Solved main_run =
       solve_sweep_measure(t.vehicle.vehicle, t.path, t.unit_headings, choices.tolerance);
   geom::Trajectory& traj = main_run.traj;

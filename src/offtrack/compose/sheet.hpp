@@ -74,11 +74,12 @@ std::string sheet_style_path(const io::TemplateFile& t, const std::optional<io::
 /// bad paper, orientation or margins.
 render::PageSetup sheet_page(const io::TemplateFile& t, const SheetChoices& choices);
 
-/// Builds the sheet. Throws InputError (located at the option or key) for a bad paper,
-/// orientation or margins, or a scale at which the drawing does not fit (naming the size needed
-/// and a paper or scale that fits) unless `choices.fit`.
+/// Builds the sheet on `page` (sheet_page(t, choices): the caller computes it once, to check
+/// what depends on it, such as a PNG's DPI, before the work). Throws InputError (located at the
+/// option or key) for a scale at which the drawing does not fit (naming the size needed and a
+/// paper or scale that fits) unless `choices.fit`.
 Sheet build_sheet(const io::TemplateFile& t, const render::Style& style,
-                  const SheetChoices& choices);
+                  const SheetChoices& choices, const render::PageSetup& page);
 
 /// One-line description of the maneuver ("180° left turn, outer front wheel on R 44.8 ft (CTR
 /// 41.2 ft)", or the segments in order), lengths in the template's units.

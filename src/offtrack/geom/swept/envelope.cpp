@@ -41,7 +41,6 @@
 #include <cstdint>
 #include <limits>
 #include <tuple>
-#include <type_traits>
 
 #include <polyclipping/clipper.hpp>
 
@@ -120,12 +119,10 @@ std::uint64_t morton(std::uint32_t x, std::uint32_t y) {
 
 constexpr std::size_t kLeafPieces = 64;  ///< pieces unioned in one Clipper call at the leaves
 
-/// Union of paths[lo, hi) by halves, into `out` (ClipperLib::Paths for the inner levels, a
-/// PolyTree of outers and holes at the top): neighbouring pieces overlap heavily (each long body
-/// edge overlaps ~ length/step others), so a flat union pays for every crossing; merging halves
-/// whose outlines only meet along their common border keeps the work near O(n log n).
-template <class Out>
-void union_range(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi, Out& out) {
+/// Union of paths[lo, hi) by halves, into `out`: neighbouring pieces overlap heavily (each long
+/// body edge overlaps ~ length/step others), so a flat union pays for every crossing; merging
+/// halves whose outlines only meet along their common border keeps the work near O(n log n).
+void union_range(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi, ClipperLib::Paths& out) {
   ClipperLib::Clipper c;
   if (hi - lo <= kLeafPieces) {
     for (std::size_t i = lo; i < hi; ++i) c.AddPath(paths[i], ClipperLib::ptSubject, true);
@@ -137,9 +134,6 @@ void union_range(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi, Out& 
     c.AddPaths(a, ClipperLib::ptSubject, true);
     c.AddPaths(b, ClipperLib::ptSubject, true);
   }
-  // The final union is strictly simple: no ring touches itself (a pinch vertex is split into two
-  // rings), so the envelope is an OGC-valid (Multi)Polygon (io/geojson_writer.hpp).
-  if constexpr (std::is_same_v<Out, ClipperLib::PolyTree>) c.StrictlySimple(true);
   c.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
 }
 
@@ -254,8 +248,24 @@ std::vector<PolygonWithHoles> union_pieces(const std::vector<Ring>& pieces, doub
   ClipperLib::Paths sorted;
   sorted.reserve(paths.size());
   for (const auto& o : order) sorted.push_back(std::move(paths[o.second]));
+  // The union as plain rings, its rounding artefacts dropped, then made strictly simple: no ring
+  // touches itself (a pinch vertex is split into two rings), so the envelope is an OGC-valid
+  // (Multi)Polygon (io/geojson_writer.hpp). Clipper's strictly-simple fix-up tests every output
+  // ring against the others (PointInPolygon); on the pieces themselves, with thousands of
+  // artefact slivers at a fine tolerance, that was 94 % of the sweep (5.9 s for the WB-67 at
+  // 1e-4 m). The rings of the first union do not cross, so the second one only splits pinches
+  // and nests holes.
+  ClipperLib::Paths rings;
+  union_range(sorted, 0, sorted.size(), rings);
+  std::erase_if(rings, sub_resolution);
   ClipperLib::PolyTree tree;
-  union_range(sorted, 0, sorted.size(), tree);
+  {
+    ClipperLib::Clipper c;
+    c.AddPaths(rings, ClipperLib::ptSubject, true);
+    c.StrictlySimple(true);
+    // Positive: outers wind +1 and their holes -1, so a hole whose outer was dropped stays empty.
+    c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftPositive, ClipperLib::pftPositive);
+  }
 
   std::vector<IntPolygon> polys;
   collect(tree, polys);

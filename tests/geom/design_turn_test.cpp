@@ -108,3 +108,56 @@ TEST_CASE("geom.design_turn.exit_runs_until_settled") {
     CHECK(worst(path.length() - 1e-3) > rad(kExitSettleDeg));
   }
 }
+
+TEST_CASE("geom.design_turn.grown_exit_is_the_50_chain_exit") {
+  // The exit search solves 4, 16 and then 50 chains of exit (design_turn.cpp) instead of 50 at
+  // once. Oracle: the one-shot search written out here (solve 50 chains, scan back from the end
+  // at 0.05 m, bisect to 1 um); the two must agree to the bit, for short and long chains, left
+  // and right, a 90 and a 180 degree turn, and a car-trailer chain with a hitch offset.
+  Vehicle car_trailer = car();
+  car_trailer.name = "P-T";
+  car_trailer.units[0].hitch = -4.0 * ft;
+  car_trailer.units.push_back(make_unit(12.0, 6.0, 7.5, 2.0, 16.0));
+  struct Case {
+    Vehicle v;
+    double ctr_ft, angle;
+    bool left;
+  };
+  for (const Case& c : {Case{car(), 21.0, pi, true}, Case{wb67(), 41.0, pi, true},
+                        Case{wb67(), 45.0, pi / 2, false}, Case{car_trailer, 24.0, pi, true}}) {
+    INFO(c.v.name << " " << c.angle);
+    DesignTurnSpec spec;
+    spec.ctr = c.ctr_ft * ft;
+    spec.angle = c.angle;
+    spec.left = c.left;
+    spec.approach = 80 * ft;
+    const DesignTurn d = resolve_design_turn(c.v, spec);
+    double chain = 0;
+    for (const Unit& u : c.v.units) chain += u.wheelbase + std::abs(u.hitch);
+    DesignTurn full = d;
+    full.exit = 50 * chain;
+    const Path path = design_turn_path(full);
+    const Trajectory traj = solve(c.v, path);
+    const double heading = pi / 2 + (c.left ? 1 : -1) * c.angle;
+    auto unsettled = [&](double s) {
+      for (double th : traj.at(s).theta)
+        if (std::abs(std::remainder(th - heading, 2 * pi)) > rad(kExitSettleDeg)) return true;
+      return false;
+    };
+    const double s0 = path.segment_start(2);
+    double hi = path.length();
+    REQUIRE_FALSE(unsettled(hi));
+    while (hi - 0.05 > s0 && !unsettled(hi - 0.05)) hi -= 0.05;
+    double lo = std::max(s0, hi - 0.05);
+    double want = 0;
+    if (unsettled(lo)) {
+      while (hi - lo > 1e-6) {
+        const double mid = 0.5 * (lo + hi);
+        (unsettled(mid) ? lo : hi) = mid;
+      }
+      want = hi - s0;
+    }
+    CHECK(want > 0);
+    CHECK(d.exit == want);
+  }
+}

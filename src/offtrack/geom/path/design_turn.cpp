@@ -33,28 +33,50 @@ bool unsettled(const Trajectory& traj, double s, double exit_heading) {
   return false;
 }
 
-/// The exit length after which every unit stays within kExitSettleDeg of the exit heading.
+/// The exit length after which every unit stays within kExitSettleDeg of the exit heading: the
+/// last unsettled point of a scan back from the end of a 50-chain exit at 0.05 m steps, refined
+/// by bisection to 1 um.
+///
+/// The exit grows in steps (4, 16, then 50 chains) instead of solving 50 chains (1 km for the
+/// WB-67) at once: the solution of a shorter exit is the longer one's up to its last integration
+/// step (the steps do not depend on where the exit ends), and the scan keeps the 50-chain
+/// exit's grid (its points past a shorter end are settled: on a straight the tractrix only
+/// contracts). A result is taken from a shorter exit only when it lies in that exit's first
+/// half, well before its last step, so it is the 50-chain result to the bit.
 double settled_exit(const Vehicle& vehicle, DesignTurn turn) {
   double chain = 0;
   for (const Unit& u : vehicle.units) chain += u.wheelbase + std::abs(u.hitch);
-  turn.exit = 50 * chain;  // the tractrix decays like exp(-s / L): 50 chains settles any chain
-  const Path path = design_turn_path(turn);
-  const Trajectory traj = solve(vehicle, path);
-  const double s0 = path.segment_start(2), s1 = path.length();
+  const double full = 50 * chain;  // the tractrix decays like exp(-s / L): 50 chains settles any
+  turn.exit = full;
+  const Path full_path = design_turn_path(turn);
+  const double s0 = full_path.segment_start(2), s_end = full_path.length();
   const double heading = pi / 2 + (turn.left ? 1 : -1) * turn.angle;
-  // The last unsettled sample: scan backwards from the end at 0.05 m.
   constexpr double scan = 0.05;
-  if (unsettled(traj, s1, heading))
-    throw std::invalid_argument("design turn: the vehicle does not settle on the exit heading");
-  double hi = s1;
-  while (hi - scan > s0 && !unsettled(traj, hi - scan, heading)) hi -= scan;
-  double lo = std::max(s0, hi - scan);
-  if (!unsettled(traj, lo, heading)) return 0.0;  // settled at the arc's end
-  while (hi - lo > 1e-6) {
-    const double mid = 0.5 * (lo + hi);
-    (unsettled(traj, mid, heading) ? lo : hi) = mid;
+  for (const double exit : {4 * chain, 16 * chain, full}) {
+    const bool last = !(exit < full);
+    turn.exit = last ? full : exit;
+    const Path path = design_turn_path(turn);
+    const Trajectory traj = solve(vehicle, path);
+    const double s1 = path.length();
+    if (unsettled(traj, s1, heading)) {
+      if (last)
+        throw std::invalid_argument("design turn: the vehicle does not settle on the exit heading");
+      continue;
+    }
+    // The last unsettled sample: scan backwards from the end at 0.05 m (the grid of s_end).
+    double hi = s_end;
+    while (hi - scan > s1) hi -= scan;  // past this exit's end: settled
+    while (hi - scan > s0 && !unsettled(traj, hi - scan, heading)) hi -= scan;
+    double lo = std::max(s0, hi - scan);
+    if (!unsettled(traj, lo, heading)) return 0.0;     // settled at the arc's end
+    if (!last && hi > s0 + 0.5 * (s1 - s0)) continue;  // near this exit's end: a longer one
+    while (hi - lo > 1e-6) {
+      const double mid = 0.5 * (lo + hi);
+      (unsettled(traj, mid, heading) ? lo : hi) = mid;
+    }
+    return hi - s0;
   }
-  return hi - s0;
+  throw std::logic_error("design turn: the exit search ends with the 50-chain exit");
 }
 
 }  // namespace

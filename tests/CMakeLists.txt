@@ -70,7 +70,7 @@ offtrack_add_test_suite(cli
           trace_test.cpp
   LIBS offtrack::io offtrack::geom fmt::fmt)
 offtrack_add_test_suite(render
-  SOURCES dxf_test.cpp far_arc_test.cpp layout_test.cpp math_text_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp
+  SOURCES dxf_test.cpp far_arc_test.cpp ink_raster_test.cpp layout_test.cpp math_text_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp
           plot_test.cpp scale_test.cpp
   LIBS offtrack::render offtrack::compose fmt::fmt)
 offtrack_add_test_suite(compose

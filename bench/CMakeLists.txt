@@ -10,8 +10,10 @@ foreach(src ${OFFTRACK_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE offtrack::render offtrack::compose)
   endif()
   if(name STREQUAL "render_bench")
-    # The comparison "Cairo alone" needs Cairo itself (the library keeps it private).
-    target_link_libraries(${name} PRIVATE PkgConfig::CAIRO)
+    # The plain Cairo baseline needs Cairo and FreeType themselves (the library keeps them
+    # private) and the fonts the backend uses.
+    target_link_libraries(${name} PRIVATE PkgConfig::CAIRO PkgConfig::FREETYPE)
+    target_compile_definitions(${name} PRIVATE OFFTRACK_FONT_DIR="${OFFTRACK_FONT_DIR}")
   endif()
   target_compile_definitions(${name} PRIVATE OFFTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -1,6 +1,7 @@
 // Conflicts against a plan: n obstacle segments against the WB-67 180-degree design-turn
 // envelope (offset by 0.5 m clearance), found through the edge grid of geom/swept/clearance.hpp.
-// Prints a table: segments, conflicts found, time per call (best of 5), time / (n log n).
+// Prints a table: segments, conflicts found, time per call (median of 7 runs, with min and
+// max), median / (n log n).
 // Obstacles are kerb-like polylines of 1 m segments on a jittered grid covering the turn and its
 // surroundings, so a share of them crosses the envelope. Target: < 100 ms at 10 000 segments.
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "offtrack/geom/path/design_turn.hpp"
 #include "offtrack/geom/solve/solve.hpp"
@@ -41,8 +43,8 @@ int main() {
       "WB-67 180-degree design turn: envelope + 0.5 m clearance, {} edges, box {:.0f} x "
       "{:.0f} m\n\n",
       edges, hi.x() - lo.x(), hi.y() - lo.y());
-  fmt::print("{:>10} {:>10} {:>12} {:>22}\n", "segments", "conflicts", "time (ms)",
-             "time / (n log2 n) (ns)");
+  fmt::print("{:>10} {:>10} {:>12} {:>8} {:>8} {:>22}\n", "segments", "conflicts", "median (ms)",
+             "min", "max", "median / (n log2 n) (ns)");
   for (int n : {100, 1000, 10000}) {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> ux(lo.x() - 20, hi.x() + 20),
@@ -62,16 +64,18 @@ int main() {
       o.bulges.assign(o.points.size(), 0.0);
       obstacles.push_back(std::move(o));
     }
-    double best = 1e30;
+    std::vector<double> times;
     std::size_t found = 0;
-    for (int rep = 0; rep < 5; ++rep) {
+    for (int rep = 0; rep < 7; ++rep) {
       const auto t0 = std::chrono::steady_clock::now();
       auto c = geom::find_conflicts(region, obstacles);
       const auto t1 = std::chrono::steady_clock::now();
-      best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+      times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       found = c.size();
     }
-    fmt::print("{:>10} {:>10} {:>12.2f} {:>22.1f}\n", n, found, best,
-               best * 1e6 / (n * std::log2(static_cast<double>(n))));
+    std::sort(times.begin(), times.end());
+    const double median = times[times.size() / 2];
+    fmt::print("{:>10} {:>10} {:>12.2f} {:>8.2f} {:>8.2f} {:>22.1f}\n", n, found, median,
+               times.front(), times.back(), median * 1e6 / (n * std::log2(static_cast<double>(n))));
   }
 }

@@ -1,92 +1,205 @@
-// Benchmark (not a test): for every AASHTO template, the time to solve + sweep + analyze, to build
-// the sheet, and to render it to PDF, SVG and PNG (150 dpi); the whole set; and, for comparison,
-// the time Cairo alone takes to stroke and fill the same primitives (no styles, no text layout,
-// no placement logic), so the renderer's overhead is visible.
+// Benchmark (not a test): for every AASHTO template, the sheet the command draws (`offtrack
+// render TEMPLATE`: its style, paper and scale) timed stage by stage — read the template, build
+// the sheet (solve + sweep + metrics + compose), lay it out (text, dimensions, the label placer),
+// and the Cairo backend alone drawing the laid-out sheet to PDF, SVG and PNG (150 dpi) — next to
+// a plain Cairo baseline that draws exactly the same laid-out primitives (polylines, polygons,
+// circles, arcs, hatches, paper strokes and fills, glyph runs; fills, dashes, colours and the
+// DejaVu glyphs included) with direct Cairo calls, so the ratio measures the backend alone.
+// Every figure is the median of kReps runs with its min and max, ms.
+#include <cairo-ft.h>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
 
 #include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "offtrack/compose/sheet.hpp"
 #include "offtrack/compose/style_file.hpp"
-#include "offtrack/compose/template_sheet.hpp"
-#include "offtrack/geom/solve/solve.hpp"
-#include "offtrack/geom/swept/metrics.hpp"
-#include "offtrack/geom/swept/swept.hpp"
 #include "offtrack/io/template_file.hpp"
+#include "offtrack/render/cairo_backend.hpp"
+#include "offtrack/render/layout.hpp"
 #include "offtrack/render/render.hpp"
+#include "offtrack/render/text_metrics.hpp"
 
 using namespace offtrack;
 using clock_type = std::chrono::steady_clock;
 
 namespace {
 
-double ms_since(clock_type::time_point t0) {
-  return std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
-}
+constexpr int kReps = 5;
+constexpr double kDpi = 150;
 
-// Median of `reps` runs of f, in ms.
+struct Timing {
+  double median = 0, min = 0, max = 0;
+};
+
 template <class F>
-double median_ms(int reps, F&& f) {
+Timing time_ms(F&& f) {
   std::vector<double> t;
-  for (int i = 0; i < reps; ++i) {
+  for (int i = 0; i < kReps; ++i) {
     const auto t0 = clock_type::now();
     f();
-    t.push_back(ms_since(t0));
+    t.push_back(std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
   }
   std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return {t[t.size() / 2], t.front(), t.back()};
+}
+
+std::string cell(const Timing& t) {
+  return fmt::format("{:.1f} [{:.1f}-{:.1f}]", t.median, t.min, t.max);
 }
 
 cairo_status_t discard(void*, const unsigned char*, unsigned int) {
   return CAIRO_STATUS_SUCCESS;
 }
 
-// Cairo alone: every polyline, polygon and hatch ring of the scene's world layers, stroked (and
-// polygons filled) with one line width, through the same world -> paper transform.
-void cairo_alone(const render::Scene& scene, const render::PageSetup& page,
-                 const render::Placement& pl, render::Format f) {
-  const double w = page.width_mm() / 25.4 * 72, h = page.height_mm() / 25.4 * 72;
+/// The DejaVu faces for the baseline, loaded once.
+struct BaselineFonts {
+  FT_Library lib = nullptr;
+  std::array<cairo_font_face_t*, 5> faces{};
+  BaselineFonts() {
+    FT_Init_FreeType(&lib);
+    for (int f = 0; f < 5; ++f) {
+      FT_Face ft = nullptr;
+      const std::string path = std::string(OFFTRACK_FONT_DIR) + "/" +
+                               render::font_file(static_cast<render::FontFace>(f));
+      FT_New_Face(lib, path.c_str(), 0, &ft);
+      faces[static_cast<std::size_t>(f)] =
+          cairo_ft_font_face_create_for_ft_face(ft, FT_LOAD_NO_HINTING);
+    }
+  }
+};
+const BaselineFonts& baseline_fonts() {
+  static const BaselineFonts f;
+  return f;
+}
+
+/// Plain Cairo: the laid-out primitives as they are, one call sequence each.
+void cairo_baseline(const render::Layout& layout, const render::Style& style,
+                    const render::PageSetup& page, const render::Placement& pl,
+                    render::Format format) {
+  const double w = page.width_mm(), h = page.height_mm(), k = 72 / 25.4;
   cairo_surface_t* s = nullptr;
-  if (f == render::Format::pdf) s = cairo_pdf_surface_create_for_stream(discard, nullptr, w, h);
-  if (f == render::Format::svg) s = cairo_svg_surface_create_for_stream(discard, nullptr, w, h);
-  if (f == render::Format::png)
-    s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(w / 72 * 150),
-                                   static_cast<int>(h / 72 * 150));
+  double device = k;
+  if (format == render::Format::pdf)
+    s = cairo_pdf_surface_create_for_stream(discard, nullptr, w * k, h * k);
+  if (format == render::Format::svg) {
+    s = cairo_svg_surface_create_for_stream(discard, nullptr, w, h);
+    cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_MM);
+    device = 1;
+  }
+  if (format == render::Format::png) {
+    s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, render::detail::png_pixels(w, kDpi),
+                                   render::detail::png_pixels(h, kDpi));
+    device = kDpi / 25.4;
+  }
   cairo_t* cr = cairo_create(s);
-  if (f == render::Format::png) cairo_scale(cr, 150.0 / 72, 150.0 / 72);
-  const double k = 72 / 25.4;
-  auto move = [&](const geom::Vec2& p, bool first) {
-    const geom::Vec2 q = pl.to_paper(p) * k;
-    first ? cairo_move_to(cr, q.x(), h - q.y()) : cairo_line_to(cr, q.x(), h - q.y());
+  cairo_scale(cr, device, device);
+  const auto colour = [&](const render::Rgba& c) {
+    cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
   };
-  cairo_set_line_width(cr, 0.25 * k);
-  for (const auto& layer : scene.layers) {
-    if (layer.space != render::Space::world) continue;
-    for (const auto& item : layer.items) {
-      if (const auto* pl_ = std::get_if<render::Polyline>(&item.shape)) {
-        for (std::size_t i = 0; i < pl_->points.size(); ++i) move(pl_->points[i], i == 0);
-        if (pl_->closed) cairo_close_path(cr);
-        cairo_stroke(cr);
-      } else if (const auto* pg = std::get_if<render::Polygon>(&item.shape)) {
-        for (const auto& ring : pg->rings) {
-          for (std::size_t i = 0; i < ring.size(); ++i) move(ring[i], i == 0);
-          cairo_close_path(cr);
-        }
-        cairo_fill_preserve(cr);
-        cairo_stroke(cr);
+  for (const render::LaidLayer& layer : layout.layers) {
+    const auto map = [&](const geom::Vec2& p) {
+      const geom::Vec2 q = layer.space == render::Space::world ? pl.to_paper(p) : p;
+      return geom::Vec2(q.x(), h - q.y());
+    };
+    const auto len = [&](double l) {
+      return layer.space == render::Space::world ? pl.to_paper(l) : l;
+    };
+    const auto poly = [&](const std::vector<geom::Vec2>& pts, bool closed, bool paper) {
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const geom::Vec2 q = paper ? geom::Vec2(pts[i].x(), h - pts[i].y()) : map(pts[i]);
+        i == 0 ? cairo_move_to(cr, q.x(), q.y()) : cairo_line_to(cr, q.x(), q.y());
       }
+      if (closed) cairo_close_path(cr);
+    };
+    for (const render::LaidItem& item : layer.items) {
+      const render::RoleStyle& r = style.role(item.role);
+      cairo_set_line_width(cr, r.line_width_mm);
+      cairo_set_dash(cr, r.dash_mm.data(), static_cast<int>(r.dash_mm.size()), 0);
+      const auto stroke = [&] {
+        colour(r.stroke);
+        cairo_stroke(cr);
+      };
+      const auto fill_stroke = [&] {
+        if (r.fill) {
+          colour(*r.fill);
+          cairo_fill_preserve(cr);
+        }
+        stroke();
+      };
+      std::visit(
+          [&](const auto& x) {
+            using T = std::decay_t<decltype(x)>;
+            if constexpr (std::is_same_v<T, render::Polyline>) {
+              poly(x.points, x.closed, false);
+              stroke();
+            } else if constexpr (std::is_same_v<T, render::Polygon>) {
+              for (const auto& ring : x.rings) poly(ring, true, false);
+              fill_stroke();
+            } else if constexpr (std::is_same_v<T, render::Circle>) {
+              const geom::Vec2 q = map(x.centre);
+              cairo_arc(cr, q.x(), q.y(), len(x.radius), 0, 2 * geom::pi);
+              fill_stroke();
+            } else if constexpr (std::is_same_v<T, render::Arc>) {
+              const geom::Vec2 q = map(x.centre);
+              cairo_arc_negative(cr, q.x(), q.y(), len(x.radius), -x.start, -x.end);
+              stroke();
+            } else if constexpr (std::is_same_v<T, render::Hatch>) {
+              cairo_save(cr);
+              for (const auto& ring : x.rings) poly(ring, true, false);
+              double x0, y0, x1, y1;
+              cairo_path_extents(cr, &x0, &y0, &x1, &y1);
+              cairo_clip(cr);
+              const double d = std::hypot(x1 - x0, y1 - y0);
+              const geom::Vec2 c(0.5 * (x0 + x1), 0.5 * (y0 + y1)),
+                  u(std::cos(x.angle), -std::sin(x.angle)), n(-u.y(), u.x());
+              for (double t = -d / 2; t <= d / 2; t += x.spacing_mm) {
+                const geom::Vec2 a = c + t * n - d * u, b = c + t * n + d * u;
+                cairo_move_to(cr, a.x(), a.y());
+                cairo_line_to(cr, b.x(), b.y());
+              }
+              stroke();
+              cairo_restore(cr);
+            } else if constexpr (std::is_same_v<T, render::PaperStroke>) {
+              poly(x.points, x.closed, true);
+              if (x.solid) cairo_set_dash(cr, nullptr, 0, 0);
+              stroke();
+            } else if constexpr (std::is_same_v<T, render::PaperFill>) {
+              poly(x.ring, true, true);
+              colour(x.halo ? render::Rgba{255, 255, 255, 255} : r.stroke);
+              cairo_fill(cr);
+            } else if constexpr (std::is_same_v<T, render::GlyphRun>) {
+              cairo_save(cr);
+              cairo_translate(cr, x.origin.x(), h - x.origin.y());
+              cairo_rotate(cr, -x.rotation);
+              colour(r.text_colour);
+              std::vector<cairo_glyph_t> glyphs;
+              for (const render::RunGlyph& g : x.glyphs) {
+                cairo_set_font_face(cr, baseline_fonts().faces[static_cast<std::size_t>(g.font)]);
+                cairo_set_font_size(cr, g.size_mm);
+                const cairo_glyph_t one{g.index, g.x, -g.dy};
+                cairo_show_glyphs(cr, &one, 1);
+              }
+              cairo_restore(cr);
+            }
+          },
+          item.shape);
     }
   }
   cairo_destroy(cr);
-  if (f == render::Format::png) {
-    cairo_surface_write_to_png_stream(s, discard, nullptr);
-  }
+  if (format == render::Format::png) cairo_surface_write_to_png_stream(s, discard, nullptr);
   cairo_surface_finish(s);
   cairo_surface_destroy(s);
 }
@@ -99,71 +212,54 @@ int main() {
   for (const auto& e : std::filesystem::directory_iterator(root + "/templates/aashto"))
     if (e.path().extension() == ".toml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  const render::Style style = compose::read_style(root + "/styles/aashto.toml");
-  const int reps = 5;
-
   fmt::print(
-      "Per template (median of {} runs, ms). analyze = solve + sweep (5 mm) + metrics;\n"
-      "sheet = scene + furniture; pdf/svg/png = render to memory (png at 150 dpi);\n"
-      "cairo = Cairo alone stroking the same world primitives, per format.\n\n",
-      reps);
-  fmt::print("{:<18} {:>8} {:>7} {:>7} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "template",
-             "analyze", "sheet", "pdf", "svg", "png", "cairo-p", "cairo-s", "cairo-i", "total");
-  double sum_total = 0;
-  const auto t_set = clock_type::now();
+      "The sheet `offtrack render` draws, per AASHTO template: median [min-max] of {} runs, ms.\n"
+      "read = the template; sheet = solve + sweep + metrics + compose; layout = text, dimensions\n"
+      "and the label placer; pdf/svg/png = the Cairo backend alone on the laid-out sheet (png at\n"
+      "{} dpi); base = plain Cairo drawing the same laid-out primitives; x = backend / base.\n\n",
+      kReps, kDpi);
+  fmt::print("{:<17} {:>19} {:>20} {:>20} {:>20} {:>20} {:>5} {:>20} {:>20} {:>5}\n", "template",
+             "read", "sheet", "layout", "pdf", "base-pdf", "x", "svg", "base-svg", "x");
+  double set_ms = 0, backend_ms = 0, base_ms = 0;
   for (const std::string& f : files) {
-    const io::TemplateFile t = io::read_template(f);
-    geom::Trajectory traj = geom::solve(t.vehicle.vehicle, t.path);
-    geom::SweptPath swept = geom::sweep(traj);
-    geom::Metrics metrics = geom::analyze(traj, swept);
-    const double analyze_ms = median_ms(reps, [&] {
-      traj = geom::solve(t.vehicle.vehicle, t.path);
-      swept = geom::sweep(traj);
-      metrics = geom::analyze(traj, swept);
-    });
-    compose::SheetInput in;
-    in.trajectory = &traj;
-    in.swept = &swept;
-    in.metrics = &metrics;
-    in.title = t.title;
-    in.maneuver = "180 deg";
-    in.source = t.vehicle.vehicle.source;
-    in.units = t.units;
-    for (double s = 0; s < t.path.length(); s += t.path.length() / 6) in.outline_s.push_back(s);
-    render::PageSetup page;
-    page.paper = render::parse_paper(t.units == offtrack::Units::ft ? "ANSI B" : "A3");
-    render::Scene scene;
-    render::Placement pl;
-    const double sheet_ms = median_ms(reps, [&] {
-      scene = compose::template_drawing(in, style);
-      const render::PageSetup d = compose::drawing_page(page);
-      const auto sys = t.units == offtrack::Units::ft ? render::Scale::System::us_engineering
-                                                      : render::Scale::System::metric;
-      pl = render::place_centred(render::world_bounds(scene),
-                                 *render::fit_scale(render::world_bounds(scene), d, sys),
-                                 d.drawable());
-      compose::add_sheet_furniture(scene, in, page, pl, style);
-    });
-    double fmt_ms[3], cairo_ms[3];
+    io::TemplateFile t;
+    const Timing read = time_ms([&] { t = io::read_template(f); });
+    const render::Style style =
+        compose::read_style(compose::sheet_style_path(t, std::nullopt, root + "/styles"));
+    compose::SheetChoices choices;
+    choices.version = "bench";
+    const render::PageSetup page = compose::sheet_page(t, choices);
+    compose::Sheet sheet;
+    const Timing built = time_ms([&] { sheet = compose::build_sheet(t, style, choices, page); });
+    render::Layout laid;
+    const Timing layout = time_ms(
+        [&] { laid = render::lay_out_checked(sheet.scene, style, sheet.page, sheet.placement); });
+    render::RenderOptions ro = sheet.options;
+    ro.dpi = kDpi;
+    Timing backend[3], base[3];
     const render::Format formats[3] = {render::Format::pdf, render::Format::svg,
                                        render::Format::png};
     for (int k = 0; k < 3; ++k) {
-      render::RenderOptions ro;
-      ro.dpi = 150;
-      fmt_ms[k] = median_ms(
-          reps, [&] { (void)render::render_to_memory(scene, style, page, pl, formats[k], ro); });
-      cairo_ms[k] = median_ms(reps, [&] { cairo_alone(scene, page, pl, formats[k]); });
+      backend[k] = time_ms([&] {
+        (void)render::detail::draw_with_cairo(laid, style, sheet.page, sheet.placement, formats[k],
+                                              ro);
+      });
+      base[k] =
+          time_ms([&] { cairo_baseline(laid, style, sheet.page, sheet.placement, formats[k]); });
     }
-    const double total = analyze_ms + sheet_ms + fmt_ms[0];
-    sum_total += total;
-    fmt::print(
-        "{:<18} {:>8.2f} {:>7.2f} {:>7.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f}\n",
-        std::filesystem::path(f).stem().string(), analyze_ms, sheet_ms, fmt_ms[0], fmt_ms[1],
-        fmt_ms[2], cairo_ms[0], cairo_ms[1], cairo_ms[2], total);
+    set_ms += read.median + built.median + layout.median + backend[0].median;
+    backend_ms += backend[0].median;
+    base_ms += base[0].median;
+    fmt::print("{:<17} {:>19} {:>20} {:>20} {:>20} {:>20} {:>5.2f} {:>20} {:>20} {:>5.2f}\n",
+               std::filesystem::path(f).stem().string(), cell(read), cell(built), cell(layout),
+               cell(backend[0]), cell(base[0]), backend[0].median / base[0].median,
+               cell(backend[1]), cell(base[1]), backend[1].median / base[1].median);
+    fmt::print("{:<17} png {:>20} base-png {:>20} x {:.2f}\n", "", cell(backend[2]), cell(base[2]),
+               backend[2].median / base[2].median);
   }
   fmt::print(
-      "\nwhole set ({} templates): {:.1f} ms for analyze + sheet + PDF (sum of medians); "
-      "{:.1f} ms wall for this whole benchmark\n",
-      files.size(), sum_total, ms_since(t_set));
+      "\nwhole set ({} templates): read + sheet + layout + PDF {:.0f} ms (sum of medians); "
+      "PDF backend {:.0f} ms against plain Cairo {:.0f} ms ({:.2f}x)\n",
+      files.size(), set_ms, backend_ms, base_ms, backend_ms / base_ms);
   return 0;
 }

@@ -119,6 +119,15 @@ std::uint64_t morton(std::uint32_t x, std::uint32_t y) {
 
 constexpr std::size_t kLeafPieces = 64;  ///< pieces unioned in one Clipper call at the leaves
 
+/// Rings whose mean width (2 area / perimeter) is below a few integer units are artefacts of
+/// rounding the pieces (gaps between pieces that share an edge in exact arithmetic).
+bool sub_resolution(const ClipperLib::Path& p) {
+  double per = 0;
+  for (std::size_t i = 0, k = p.size() - 1; i < p.size(); k = i++)
+    per += std::hypot(static_cast<double>(p[i].X - p[k].X), static_cast<double>(p[i].Y - p[k].Y));
+  return 2.0 * std::abs(ClipperLib::Area(p)) < kArtefactWidth * per;
+}
+
 /// Union of paths[lo, hi) by halves, into `out`: neighbouring pieces overlap heavily (each long
 /// body edge overlaps ~ length/step others), so a flat union pays for every crossing; merging
 /// halves whose outlines only meet along their common border keeps the work near O(n log n).
@@ -134,16 +143,14 @@ void union_range(ClipperLib::Paths& paths, std::size_t lo, std::size_t hi, Clipp
     c.AddPaths(a, ClipperLib::ptSubject, true);
     c.AddPaths(b, ClipperLib::ptSubject, true);
   }
-  c.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-}
-
-/// Rings whose mean width (2 area / perimeter) is below a few integer units are artefacts of
-/// rounding the pieces (gaps between pieces that share an edge in exact arithmetic).
-bool sub_resolution(const ClipperLib::Path& p) {
-  double per = 0;
-  for (std::size_t i = 0, k = p.size() - 1; i < p.size(); k = i++)
-    per += std::hypot(static_cast<double>(p[i].X - p[k].X), static_cast<double>(p[i].Y - p[k].Y));
-  return 2.0 * std::abs(ClipperLib::Area(p)) < kArtefactWidth * per;
+  // Positive: the pieces are counter-clockwise (winding >= 0, where it is the same as non-zero);
+  // a union's outers wind +1 and its holes -1, so a hole whose sliver outer was dropped below
+  // stays empty.
+  c.Execute(ClipperLib::ctUnion, out, ClipperLib::pftPositive, ClipperLib::pftPositive);
+  // Slivers dropped at every level, not only at the end: the gaps left by rounding between
+  // pieces that share an edge grow in number with the overlap of the pieces (samples squared),
+  // and every later union would carry them.
+  std::erase_if(out, sub_resolution);
 }
 
 struct IntPolygon {
@@ -257,7 +264,6 @@ std::vector<PolygonWithHoles> union_pieces(const std::vector<Ring>& pieces, doub
   // and nests holes.
   ClipperLib::Paths rings;
   union_range(sorted, 0, sorted.size(), rings);
-  std::erase_if(rings, sub_resolution);
   ClipperLib::PolyTree tree;
   {
     ClipperLib::Clipper c;

@@ -110,8 +110,8 @@ TEST_CASE("geom.design_turn.exit_runs_until_settled") {
 }
 
 TEST_CASE("geom.design_turn.grown_exit_is_the_50_chain_exit") {
-  // The exit search solves 4, 16 and then 50 chains of exit (design_turn.cpp) instead of 50 at
-  // once. Oracle: the one-shot search written out here (solve 50 chains, scan back from the end
+  // The exit search solves 6 and, if need be, 50 chains of exit (design_turn.cpp) instead of 50
+  // at once. Oracle: the one-shot search written out here (solve 50 chains, scan back from the end
   // at 0.05 m, bisect to 1 um); the two must agree to the bit, for short and long chains, left
   // and right, a 90 and a 180 degree turn, and a car-trailer chain with a hitch offset.
   Vehicle car_trailer = car();

@@ -37,12 +37,13 @@ bool unsettled(const Trajectory& traj, double s, double exit_heading) {
 /// last unsettled point of a scan back from the end of a 50-chain exit at 0.05 m steps, refined
 /// by bisection to 1 um.
 ///
-/// The exit grows in steps (4, 16, then 50 chains) instead of solving 50 chains (1 km for the
-/// WB-67) at once: the solution of a shorter exit is the longer one's up to its last integration
-/// step (the steps do not depend on where the exit ends), and the scan keeps the 50-chain
-/// exit's grid (its points past a shorter end are settled: on a straight the tractrix only
-/// contracts). A result is taken from a shorter exit only when it lies in that exit's first
-/// half, well before its last step, so it is the 50-chain result to the bit.
+/// The exit is first tried at 6 chains, and at 50 only if that is not enough, instead of solving
+/// 50 chains (1 km for the WB-67) at once: the solution of a shorter exit is the longer one's up
+/// to its last integration step (the steps do not depend on where the exit ends), and the scan
+/// keeps the 50-chain exit's grid (its points past a shorter end are settled: on a straight the
+/// tractrix only contracts). A result is taken from the shorter exit only when 2 chains of it
+/// follow (the solver's steps there are metres, a chain is 6 to 20 m), well before its last
+/// step, so it is the 50-chain result to the bit. The AASHTO vehicles settle within 3.5 chains.
 double settled_exit(const Vehicle& vehicle, DesignTurn turn) {
   double chain = 0;
   for (const Unit& u : vehicle.units) chain += u.wheelbase + std::abs(u.hitch);
@@ -52,7 +53,7 @@ double settled_exit(const Vehicle& vehicle, DesignTurn turn) {
   const double s0 = full_path.segment_start(2), s_end = full_path.length();
   const double heading = pi / 2 + (turn.left ? 1 : -1) * turn.angle;
   constexpr double scan = 0.05;
-  for (const double exit : {4 * chain, 16 * chain, full}) {
+  for (const double exit : {6 * chain, full}) {
     const bool last = !(exit < full);
     turn.exit = last ? full : exit;
     const Path path = design_turn_path(turn);
@@ -68,8 +69,8 @@ double settled_exit(const Vehicle& vehicle, DesignTurn turn) {
     while (hi - scan > s1) hi -= scan;  // past this exit's end: settled
     while (hi - scan > s0 && !unsettled(traj, hi - scan, heading)) hi -= scan;
     double lo = std::max(s0, hi - scan);
-    if (!unsettled(traj, lo, heading)) return 0.0;     // settled at the arc's end
-    if (!last && hi > s0 + 0.5 * (s1 - s0)) continue;  // near this exit's end: a longer one
+    if (!unsettled(traj, lo, heading)) return 0.0;  // settled at the arc's end
+    if (!last && hi > s1 - 2 * chain) continue;     // near this exit's end: the longer one
     while (hi - lo > 1e-6) {
       const double mid = 0.5 * (lo + hi);
       (unsettled(traj, mid, heading) ? lo : hi) = mid;

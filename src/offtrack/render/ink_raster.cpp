@@ -61,15 +61,31 @@ void InkRaster::dilate(double radius_px) {
   for (int dy = -reach; dy <= reach; ++dy)
     for (int dx = 0; dx <= reach; ++dx)
       if (dx * dx + dy * dy <= radius_px * radius_px + 1e-9) half[dy + reach] = dx;
+  // Each row widened once per run half-width (a few distinct ones), then stacked.
+  std::vector<int> widths;
+  for (const int hw : half)
+    if (hw >= 0 && std::find(widths.begin(), widths.end(), hw) == widths.end())
+      widths.push_back(hw);
+  std::vector<std::vector<std::uint64_t>> widened(widths.size());
+  for (std::size_t i = 0; i < widths.size(); ++i) {
+    widened[i].assign(bits_.size(), 0);
+    for (int y = 0; y < height_; ++y) {
+      std::uint64_t* o = widened[i].data() + static_cast<std::size_t>(y) * words_;
+      for (int s = -widths[i]; s <= widths[i]; ++s) or_shifted(row(y), o, words_, s);
+      trim(o);
+    }
+  }
   std::vector<std::uint64_t> out(bits_.size(), 0);
   for (int v = 0; v < height_; ++v) {
     std::uint64_t* o = out.data() + static_cast<std::size_t>(v) * words_;
     for (int dy = -reach; dy <= reach; ++dy) {
       const int y = v - dy, hw = half[dy + reach];
       if (hw < 0 || y < 0 || y >= height_) continue;
-      for (int s = -hw; s <= hw; ++s) or_shifted(row(y), o, words_, s);
+      const std::size_t i =
+          static_cast<std::size_t>(std::find(widths.begin(), widths.end(), hw) - widths.begin());
+      const std::uint64_t* in = widened[i].data() + static_cast<std::size_t>(y) * words_;
+      for (int w = 0; w < words_; ++w) o[w] |= in[w];
     }
-    trim(o);
   }
   bits_ = std::move(out);
 }
@@ -121,6 +137,11 @@ InkRaster rasterize_ink(const std::vector<LaidLayer>& layers, const Style& style
   const UserBox view{0, 0, r.width() * inverse, r.height() * inverse};
   const FontOptions fo = font_options();
   const double limit = dark_below * 255.0;
+  const auto luminance = [](std::uint32_t px) {
+    return 0.299 * ((px >> 16) & 0xff) + 0.587 * ((px >> 8) & 0xff) + 0.114 * (px & 0xff);
+  };
+  // Most of the page is white paper: skipped without the arithmetic when white is not dark.
+  const bool white_is_clear = !(luminance(0xffffff) < limit);
   for (int y0 = 0; y0 < r.height(); y0 += band) {
     {
       Context cr(cairo_create(surface.get()));
@@ -143,9 +164,9 @@ InkRaster rasterize_ink(const std::vector<LaidLayer>& layers, const Style& style
       for (int x = 0; x < r.width(); ++x) {
         std::uint32_t px;
         std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
-        const double lum =
-            0.299 * ((px >> 16) & 0xff) + 0.587 * ((px >> 8) & 0xff) + 0.114 * (px & 0xff);
-        if (lum < limit) r.set(x, y0 + y);
+        px &= 0xffffff;  // RGB24: the top byte is unused
+        if (px == 0xffffff && white_is_clear) continue;
+        if (luminance(px) < limit) r.set(x, y0 + y);
       }
   }
   return r;

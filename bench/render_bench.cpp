@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -229,8 +230,10 @@ int main() {
     compose::SheetChoices choices;
     choices.version = "bench";
     const render::PageSetup page = compose::sheet_page(t, choices);
-    compose::Sheet sheet;
-    const Timing built = time_ms([&] { sheet = compose::build_sheet(t, style, choices, page); });
+    std::optional<compose::Sheet> built_sheet;
+    const Timing built =
+        time_ms([&] { built_sheet.emplace(compose::build_sheet(t, style, choices, page)); });
+    const compose::Sheet& sheet = *built_sheet;
     render::Layout laid;
     const Timing layout = time_ms(
         [&] { laid = render::lay_out_checked(sheet.scene, style, sheet.page, sheet.placement); });

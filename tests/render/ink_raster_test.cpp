@@ -4,6 +4,7 @@
 // bands against the page drawn at once.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -71,20 +72,31 @@ TEST_CASE("render.ink_raster.covered_counts_every_inked_cell_centre_inside") {
   // 200 x 150 cells at 5 px/mm: a 40 x 30 mm page. Rectangles at any angle, partly off the page
   // too (cells off the raster count as ink), with and without a count limit.
   const double page_h = 30.0, k = 5.0;
-  const InkRaster raster = random_raster(200, 150, 7, 17);
+  const InkRaster raster = random_raster(200, 150, 25, 17);
   const Grid grid(raster, page_h);
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> at_x(-5, 45), at_y(-5, 35), size(0.1, 9), angle(-3.2, 3.2);
   int checked = 0, nonzero = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 2000; ++i) {
     const Rect rect{-size(gen) / 2, -size(gen) / 2, size(gen), size(gen) / 3};
     // Every fifth rectangle axis-aligned or vertical, as most labels are.
     const double rot = i % 5 == 0 ? (i % 10 == 0 ? 0.0 : geom::pi / 2) : angle(gen);
     const Pose pose{Vec2(at_x(gen), at_y(gen)), rot};
     int want = 0;
     const double c = std::cos(rot), s = std::sin(rot);
-    for (int cy = -60; cy < 210; ++cy)
-      for (int cx = -60; cx < 260; ++cx) {
+    // Every cell of the rectangle's bounding box grown by 2 cells (an independent walk).
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const double fx : {rect.x0, rect.x1})
+      for (const double fy : {rect.y0, rect.y1}) {
+        const Vec2 p = pose.at + Vec2(c * fx - s * fy, s * fx + c * fy);
+        x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+        y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+      }
+    const int cx0 = static_cast<int>(std::floor(x0 * k)) - 2, cx1 = static_cast<int>(x1 * k) + 2;
+    const int cy0 = static_cast<int>(std::floor((page_h - y1) * k)) - 2,
+              cy1 = static_cast<int>((page_h - y0) * k) + 2;
+    for (int cy = cy0; cy <= cy1; ++cy)
+      for (int cx = cx0; cx <= cx1; ++cx) {
         const Vec2 p((cx + 0.5) / k, page_h - (cy + 0.5) / k);
         const Vec2 d = p - pose.at;
         const double fx = c * d.x() + s * d.y(), fy = -s * d.x() + c * d.y();

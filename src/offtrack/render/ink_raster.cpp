@@ -160,14 +160,25 @@ InkRaster rasterize_ink(const std::vector<LaidLayer>& layers, const Style& style
     const unsigned char* data = cairo_image_surface_get_data(surface.get());
     const int stride = cairo_image_surface_get_stride(surface.get());
     const int rows = std::min(band, r.height() - y0);
-    for (int y = 0; y < rows; ++y)
+    constexpr std::uint64_t kWhitePair = 0x00ffffff00ffffffull;  // RGB24: top bytes unused
+    for (int y = 0; y < rows; ++y) {
+      const unsigned char* line = data + static_cast<std::ptrdiff_t>(y) * stride;
       for (int x = 0; x < r.width(); ++x) {
+        if (white_is_clear && x + 1 < r.width()) {  // two pixels of white paper at once
+          std::uint64_t pair;
+          std::memcpy(&pair, line + 4 * x, 8);
+          if ((pair & kWhitePair) == kWhitePair) {
+            ++x;
+            continue;
+          }
+        }
         std::uint32_t px;
-        std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
-        px &= 0xffffff;  // RGB24: the top byte is unused
+        std::memcpy(&px, line + 4 * x, 4);
+        px &= 0xffffff;
         if (px == 0xffffff && white_is_clear) continue;
         if (luminance(px) < limit) r.set(x, y0 + y);
       }
+    }
   }
   return r;
 }

@@ -124,8 +124,10 @@ TEST_CASE("render.ink_raster.bands_draw_the_page_drawn_at_once") {
   world.add(Arc{Vec2(140, 100), 70, 0.3, 4.0}, "angle_marks");
   world.add(Polygon{{{Vec2(200, 30), Vec2(270, 50), Vec2(220, 160)}}, FillRule::nonzero},
             "envelope_outline");
-  world.add(Text{Vec2(40, 51.1), "Band border 51.2 mm", HAlign::left, VAlign::baseline},
-            "title_text");
+  Text note;
+  note.anchor = Vec2(40, 51.1);
+  note.text = "Band border 51.2 mm";
+  world.add(note, "title_text");
   const PageSetup page{parse_paper("A4"), Orientation::landscape, {}};
   Box box;
   box.extend(Vec2(0, 0));

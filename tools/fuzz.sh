@@ -3,7 +3,7 @@
 # build-fuzz/ and runs them one after another.
 #
 # SECONDS is the TOTAL budget of fuzzing time (default 60), shared equally by the targets: with
-# the 8 targets, `tools/fuzz.sh 600` fuzzes each for 75 s (plus the build and the regression
+# the 9 targets, `tools/fuzz.sh 900` fuzzes each for 100 s (plus the build and the regression
 # runs). Each target first runs every regression input of fuzz/regressions/TARGET/ (former
 # crashers, which must now pass), then fuzzes from its seed corpus (build-fuzz/corpus/TARGET/,
 # seeded from the repository's TOML files and fuzz/seeds/TARGET/; it grows between runs). New
@@ -11,13 +11,15 @@
 # build-fuzz/crashers/TARGET/ and fail the script. To keep one: fix the class behind it, copy the
 # input into fuzz/regressions/TARGET/ and add a row to tests/bad/cases.txt where the CLI reaches it.
 # The table of fuzz time, executions and peak memory per target is build-fuzz/summary.txt.
+# TARGETS="plan_fuzz geojson_fuzz" picks some of the targets (the budget is then theirs); each
+# runs in one process (one worker).
 #   usage: nice -n 10 sh tools/fuzz.sh [SECONDS]    (needs Debian's clang and libclang-rt-14-dev)
 set -eu
 cd "$(dirname "$0")/.."
 budget=${1:-60}
 dir=build-fuzz
-targets="vehicle_fuzz path_fuzz template_fuzz style_fuzz trace_fuzz render_fuzz plan_fuzz
-bicycle_fuzz"
+targets=${TARGETS:-"vehicle_fuzz path_fuzz template_fuzz style_fuzz trace_fuzz render_fuzz plan_fuzz
+geojson_fuzz bicycle_fuzz"}
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g -O1"
 launcher=""
 command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
@@ -51,6 +53,7 @@ for t in $targets; do
     template) cp templates/aashto/*.toml "$corpus"/ ;;
     style) cp styles/*.toml "$corpus"/ ;;
     plan) max_len=32768 ;;
+    geojson) max_len=32768 && cp fuzz/seeds/plan/geojson-* tests/bad/files/plan.geojson "$corpus"/ ;;
   esac
   [ -d "fuzz/seeds/$name" ] && cp fuzz/seeds/"$name"/* "$corpus"/
   if [ -d "fuzz/regressions/$name" ] && [ -n "$(ls -A "fuzz/regressions/$name")" ]; then

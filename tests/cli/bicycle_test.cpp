@@ -124,3 +124,20 @@ TEST_CASE("cli.bicycle.bad_input_exits_2") {
   const auto none = run(tmp, {"bicycle"});
   CHECK(none.code == 2);
 }
+
+TEST_CASE("cli.bicycle.yaw_reduced_modulo_360") {
+  // Issue 25: --yaw-deg 1e20 was converted to radians unreduced, and its matrix differed from
+  // that of its residue (1e20 mod 360 = 280, exactly) by up to 1.34. Reduced first (exactly, by
+  // fmod), both give the same configuration x and the same matrix A, to the last digit.
+  TempDir tmp;
+  const auto big = run(tmp, {"bicycle", "constraints", "--roll-deg", "5", "--steer-deg", "10",
+                             "--yaw-deg", "1e20", "--json"});
+  const auto residue = run(tmp, {"bicycle", "constraints", "--roll-deg", "5", "--steer-deg", "10",
+                                 "--yaw-deg", "280", "--json"});
+  REQUIRE(big.code == 0);
+  REQUIRE(residue.code == 0);
+  REQUIRE(std::fmod(1e20, 360.0) == 280.0);
+  const auto from_x = [](const std::string& s) { return s.substr(s.find("\"x\":")); };
+  REQUIRE(big.out.find("\"x\":") != std::string::npos);
+  CHECK(from_x(big.out) == from_x(residue.out));
+}

@@ -297,8 +297,12 @@ int run(const AnalyzeOptions& o) {
       step_given ? require_length(o.step, to_m, sample_step, "--step") : default_step_m;
   const double length = in.path.length();
   check_sample_count(length, step_m, units, step_given);
+  WorkTally tally;  // the caps bound the maneuver and its [[run]]s together
   check_job(in.vehicle.vehicle, in.path, geom::SolveOptions{}.tolerance, "", tolerance,
-            "--tolerance");
+            "--tolerance", &tally);
+  for (const io::TemplateRun& run : in.runs)
+    check_job(run.vehicle.vehicle, run.path, geom::SolveOptions{}.tolerance, "", tolerance,
+              "--tolerance", &tally);
 
   io::AtomicOutput out(o.output, in.inputs);
 
@@ -319,8 +323,6 @@ int run(const AnalyzeOptions& o) {
                      c.conflict.max_intrusion / to_m, unit_symbol(units)));
   std::vector<RunReport> runs;
   for (const io::TemplateRun& run : in.runs) {
-    check_job(run.vehicle.vehicle, run.path, geom::SolveOptions{}.tolerance, "", tolerance,
-              "--tolerance");
     geom::SolveOptions rso;
     rso.initial_headings = run.unit_headings;
     geom::Trajectory rt = geom::solve(run.vehicle.vehicle, run.path, rso);

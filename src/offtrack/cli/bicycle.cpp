@@ -18,6 +18,7 @@
 #include "offtrack/base/error.hpp"
 #include "offtrack/base/number.hpp"
 #include "offtrack/cli/commands.hpp"
+#include "offtrack/cli/options.hpp"
 #include "offtrack/geom/bicycle/constraints.hpp"
 #include "offtrack/geom/bicycle/pitch.hpp"
 #include "offtrack/geom/core/vec.hpp"
@@ -144,7 +145,10 @@ int run_pitch(const BicycleOptions& o) {
 
 int run_constraints(const BicycleOptions& o) {
   const Setup s = setup(o);
-  const double yaw = finite_angle(o.yaw_deg, "--yaw-deg");
+  // Reduced modulo 360 degrees first, exactly (limits::reduce_degrees): rad(1e20) would carry
+  // the rounding of 1e20 * pi / 180 into every sine and cosine (the matrix of yaw 1e20 differed
+  // from that of its residue, 280 degrees, by up to 1.34).
+  const double yaw = geom::rad(option_degrees(o.yaw_deg, "--yaw-deg"));
   pitch_of(s);  // bad roll/steer reported as input errors
   const bike::Coords<double> x = bike::configuration(s.params, s.roll, s.steer, yaw);
   const bike::ConstraintMatrix A = bike::constraint_matrix(s.params, x);

@@ -19,6 +19,7 @@
 
 #include "offtrack/base/error.hpp"
 #include "offtrack/base/number.hpp"
+#include "offtrack/cli/checks.hpp"
 #include "offtrack/cli/commands.hpp"
 #include "offtrack/cli/options.hpp"
 #include "offtrack/geom/theory/bresse.hpp"
@@ -40,7 +41,8 @@ struct CurvatureOptions {
 }
 
 geom::DrawbarInvariants compute(const CurvatureOptions& o) {
-  const double a = require_positive(o.a, "--a", "drawbar length in metres");
+  // The ranges of lengths in files (io/limits.hpp): 1 mm to 100 km.
+  const double a = require_length(o.a, 1.0, io::limits::radius, "--a");
   if (o.tractrix == "linear") {
     if (o.has_ra) bad("--ra", "applies to the inner and outer tractrices only");
     if (o.has_phi) bad("--phi", "applies to the inner and outer tractrices only; use --s");
@@ -56,7 +58,8 @@ geom::DrawbarInvariants compute(const CurvatureOptions& o) {
   if (o.has_s) bad("--s", "applies to the linear tractrix only; use --phi");
   if (!o.has_ra) bad("--ra", "required for --tractrix " + o.tractrix + " (radius of A's circle)");
   if (!o.has_phi) bad("--phi", "required for --tractrix " + o.tractrix + " (degrees swept by A)");
-  if (!(std::isfinite(o.ra) && o.ra > a))
+  require_length(o.ra, 1.0, io::limits::radius, "--ra");
+  if (!(o.ra > a))
     bad("--ra", fmt::format("the closed forms need r_A > a (got r_A = {}, a = {})",
                             format_number(o.ra), format_number(a)));
   if (!(std::isfinite(o.phi) && std::abs(o.phi) <= 1e6))

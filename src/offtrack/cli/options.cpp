@@ -18,6 +18,22 @@ double require_positive(double value, std::string_view option, std::string_view 
   return value;
 }
 
+double option_offset(double value, std::string_view option, double to_m, double max_abs,
+                     std::string_view what) {
+  const std::string problem = io::limits::offset_problem(value, to_m, max_abs);
+  if (!problem.empty())
+    throw InputError({}, std::string(option),
+                     what.empty() ? problem : fmt::format("{}: {}", what, problem));
+  return value * to_m;
+}
+
+double option_degrees(double degrees, std::string_view option) {
+  if (!std::isfinite(degrees))
+    throw InputError({}, std::string(option),
+                     fmt::format("must be a finite angle in degrees (got {})", degrees));
+  return io::limits::reduce_degrees(degrees);
+}
+
 Units choose_units(const std::string& text, Units fallback) {
   if (text.empty()) return fallback;
   if (auto u = parse_units(text)) return *u;

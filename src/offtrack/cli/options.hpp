@@ -8,6 +8,7 @@
 #include "offtrack/base/units.hpp"
 #include "offtrack/cli/diagnostics.hpp"
 #include "offtrack/cli/maneuver_input.hpp"
+#include "offtrack/io/limits.hpp"
 
 namespace CLI {
 class App;
@@ -18,6 +19,15 @@ namespace offtrack::cli {
 /// `value` if finite and > 0, else InputError naming `option` ("--step") and `what`
 /// ("length").
 double require_positive(double value, std::string_view option, std::string_view what);
+
+/// `value`, given in a unit of `to_m` metres, in metres, when that is finite and at most `max_abs`
+/// either way; else InputError naming `option` (`what`: "x", "y" for a part of it).
+double option_offset(double value, std::string_view option, double to_m, double max_abs,
+                     std::string_view what = {});
+
+/// A finite angle in degrees, reduced modulo 360 to (-180, 180] (io::limits::reduce_degrees);
+/// else InputError naming `option`.
+double option_degrees(double degrees, std::string_view option);
 
 /// The units named by `--units` (`text`, "m" or "ft"), or `fallback` when `text` is empty.
 Units choose_units(const std::string& text, Units fallback);

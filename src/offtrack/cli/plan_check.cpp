@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "offtrack/base/error.hpp"
+#include "offtrack/cli/checks.hpp"
 #include "offtrack/cli/options.hpp"
 
 namespace offtrack::cli {
@@ -38,6 +39,13 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+/// --place x, y (in a unit of `to_m` metres) in metres, within the range of the template's
+/// plan.placement (|x|, |y| <= limits::max_coordinate).
+geom::Vec2 checked_place(const geom::Vec2& xy, double to_m) {
+  return geom::Vec2(option_offset(xy.x(), "--place", to_m, io::limits::max_coordinate, "x"),
+                    option_offset(xy.y(), "--place", to_m, io::limits::max_coordinate, "y"));
+}
+
 }  // namespace
 
 compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, Units units) {
@@ -45,10 +53,10 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
   const double to_m = metres_per(units);
   const bool clearance_given = a.clearance_option && a.clearance_option->count() > 0;
   if (clearance_given) {
-    if (!(std::isfinite(a.clearance) && a.clearance >= 0))
-      throw InputError({}, "--clearance",
-                       fmt::format("must be a finite length >= 0 (got {})", a.clearance));
-    r.clearance = a.clearance * to_m;
+    // The range of the template's [plan] clearance (template_file.cpp): 0, or 1 mm to 100 m.
+    r.clearance = a.clearance == 0
+                      ? 0.0
+                      : require_length(a.clearance, to_m, {1e-3, 100.0}, "--clearance");
   } else if (t) {
     r.clearance = t->clearance;
   }
@@ -65,7 +73,7 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
       throw InputError({}, "--place", fmt::format("expected x,y,rotation_deg (got {})", a.place),
                        "e.g. --place 612040.5,4810220.0,90");
     r.place = geom::Vec2(v[0], v[1]);  // plan units (output units without a plan), below
-    r.rotation = geom::rad(v[2]);
+    r.rotation = geom::rad(option_degrees(v[2], "--place"));
   } else if (t) {
     r.place = t->place;
     r.rotation = t->rotation;
@@ -74,12 +82,12 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
     r.plan = io::read_plan(
         a.plan, a.plan_units.empty() ? std::nullopt : std::optional<std::string>(a.plan_units),
         Location{a.plan, 0, 0});
-    if (!a.place.empty()) r.place *= r.plan->metres_per_unit;
+    if (!a.place.empty()) r.place = checked_place(r.place, r.plan->metres_per_unit);
     r.obstacles = split(a.obstacles);
     r.show = r.obstacles;  // a plan from the command line: its obstacles are what is shown
     return r;
   }
-  if (!a.place.empty()) r.place *= t ? t->plan.metres_per_unit : to_m;
+  if (!a.place.empty()) r.place = checked_place(r.place, t ? t->plan.metres_per_unit : to_m);
   if (!a.plan_units.empty())
     throw InputError({}, "--plan-units", "needs --plan", "give the plan file with --plan");
   if (!t) {

@@ -134,8 +134,12 @@ int run(const RenderArgs& a) {
   // A bad page or DPI fails before the work, and so does a job over the work caps.
   if (format == render::Format::png)
     render::validate_dpi(a.dpi, compose::sheet_page(t, choices), "--dpi");
+  WorkTally tally;  // the caps bound the maneuver and its [[run]]s together
   check_job(t.vehicle.vehicle, t.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
-            "--tolerance");
+            "--tolerance", &tally);
+  for (const io::TemplateRun& r : t.runs)
+    check_job(r.vehicle.vehicle, r.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
+              "--tolerance", &tally);
   const compose::Sheet sheet = compose::build_sheet(t, style, choices);
 
   report_events(sheet.trajectory, t.units);

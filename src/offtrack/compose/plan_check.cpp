@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "offtrack/geom/solve/work.hpp"
+
 namespace offtrack::compose {
 namespace {
 
@@ -49,7 +51,16 @@ PlanCheck check_plan(const PlanRequest& r, const geom::Vec2& path_origin,
       obstacles.push_back(std::move(o));
       shapes.push_back(s);
     }
-  std::vector<geom::Conflict> found = geom::find_conflicts(c.region, obstacles);
+  // Work caps (geom/solve/work.hpp): the flattened obstacles, then the conflicts to locate.
+  const geom::ConflictOptions options;
+  geom::check_work(geom::estimate_obstacle_work(obstacles, options.flatten_tolerance),
+                   geom::kMaxObstacleWork, "obstacle vertices after flattening the plan's arcs",
+                   "draw the obstacles on layers of their own, or name fewer --obstacles layers");
+  std::vector<geom::Conflict> found = geom::find_conflicts(c.region, obstacles, options);
+  geom::check_work(static_cast<double>(found.size()), static_cast<double>(geom::kMaxConflicts),
+                   "conflicts",
+                   "so many conflicts mean a misplaced plan (check --place and the plan's units) "
+                   "or the wrong --obstacles layers");
   geom::locate(found, traj, swept.samples, c.clearance, swept.tolerance);
   for (geom::Conflict& k : found) {
     PlanConflict pc;

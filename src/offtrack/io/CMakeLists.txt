@@ -4,6 +4,7 @@ set(OFFTRACK_IO_SOURCES
     bicycle_params_file.cpp
     csv_writer.cpp
     dxf_plan_reader.cpp
+    dxf_scan.cpp
     follow_path.cpp
     geojson_plan_reader.cpp
     geojson_writer.cpp
@@ -12,6 +13,7 @@ set(OFFTRACK_IO_SOURCES
     limits.cpp
     path_file.cpp
     plan.cpp
+    plan_extent.cpp
     plausibility.cpp
     source_date.cpp
     template_file.cpp

@@ -17,6 +17,7 @@
 #include <streambuf>
 
 #include "offtrack/base/error.hpp"
+#include "offtrack/io/input_file.hpp"
 
 namespace offtrack::io {
 
@@ -63,16 +64,23 @@ class FdStreamBuf : public std::streambuf {
 
 namespace {
 
-// ---- temporaries removed on SIGINT / SIGTERM / SIGHUP -------------------------------------------
+// ---- temporaries removed on every catchable signal that ends the process ------------------------
 // A fixed table (no allocation, no locks): the handler only reads it and calls unlink(), which is
-// async-signal-safe.
+// async-signal-safe. The signals are those whose default action terminates the process (POSIX
+// <signal.h>, "Term" and "Core") and that a user or the system sends to a running command:
+// interrupt, terminate, hang-up, quit (Ctrl-\), the two user signals, an alarm and a broken pipe.
+// SIGXFSZ (a file-size limit, `ulimit -f`) is ignored instead, so that the write fails with EFBIG
+// and commit() reports it (exit 2, the target as it was) rather than the process dying with a
+// core and no message. SIGKILL and SIGSTOP cannot be caught; SIGSEGV, SIGBUS, SIGFPE, SIGILL and
+// SIGABRT mean a bug, whose state the handler should not trust.
 constexpr std::size_t kSlots = 16;
 struct Slot {
   std::atomic<bool> used{false};
   char path[PATH_MAX + 1] = {};
 };
 std::array<Slot, kSlots> g_slots;
-constexpr std::array<int, 3> kSignals{SIGINT, SIGTERM, SIGHUP};
+constexpr std::array<int, 8> kSignals{SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,
+                                      SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE};
 
 extern "C" void remove_temporaries_and_reraise(int sig) {
   for (Slot& s : g_slots)
@@ -93,6 +101,9 @@ void install_handlers() {
       for (int other : kSignals) sigaddset(&sa.sa_mask, other);
       ::sigaction(sig, &sa, nullptr);
     }
+    struct sigaction xfsz {};
+    ::sigaction(SIGXFSZ, nullptr, &xfsz);
+    if (xfsz.sa_handler == SIG_DFL) ::signal(SIGXFSZ, SIG_IGN);
     return true;
   }();
   (void)installed;
@@ -154,6 +165,14 @@ std::string final_target(const std::string& path) {
   return {};
 }
 
+/// Refuses `path` when it names a file this process has read (input_file.hpp), by any name.
+void refuse_input(const std::string& path, const std::string& option) {
+  const std::string input = input_named_by(path);
+  if (!input.empty())
+    throw InputError({}, option, fmt::format("refusing to overwrite input file '{}'", input),
+                     "choose another output file");
+}
+
 std::string directory_of(const std::string& path) {
   const fs::path target(path);
   return target.has_parent_path() ? target.parent_path().string() : std::string(".");
@@ -164,10 +183,15 @@ std::string directory_of(const std::string& path) {
 AtomicOutput::AtomicOutput(std::string path, const std::vector<std::string>& inputs,
                            std::string option)
     : path_(std::move(path)), option_(std::move(option)) {
+  install_handlers();
   if (is_stdout()) {
     direct_ = true;
     return;
   }
+  if (path_.empty())
+    throw InputError({}, option_, "the output file name is empty",
+                     "give a file name, or '-' for standard output");
+  refuse_input(path_, option_);
   for (const auto& input : inputs) {
     if (input != "-" && same_file(path_, input))
       throw InputError({}, option_, fmt::format("refusing to overwrite input file '{}'", input),
@@ -215,6 +239,8 @@ AtomicOutput::~AtomicOutput() {
 
 void AtomicOutput::open() {
   if (os_ || is_stdout()) return;
+  // Inputs read since the constructor (a plan, a followed path) are refused too.
+  refuse_input(path_, option_);
   if (direct_) {
     fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd_ < 0) {
@@ -297,6 +323,12 @@ void AtomicOutput::commit() {
     throw InputError({}, option_, fmt::format("cannot write '{}' ({})", path_, std::strerror(err)));
   }
   if (!direct_) {
+    try {
+      refuse_input(path_, option_);  // an input read while the output was being written
+    } catch (...) {
+      discard();
+      throw;
+    }
     if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
       err = errno;
       discard();

@@ -12,13 +12,17 @@
 //    root, its owner). A file with other hard links is refused: replacing it would silently
 //    detach the other names, writing into it would not be atomic.
 //  - a new name: created atomically, mode 0666 & ~umask.
-//  - a directory, a block device, a socket, or a path that is an input: refused.
+//  - a directory, a block device, a socket, an empty name, or a path that is an input: refused.
+//    An input is any file named in `inputs` or read by read_input_file() (input_file.hpp: plans,
+//    followed paths, styles, vehicles, ... whatever named them), compared by device and inode
+//    through any links; checked here, again when writing starts and again before the rename.
 // Everything that can be refused is refused by the constructor, before any work. The temporary
 // is created only when writing starts (the first stream() or write()), and removed by the
 // destructor when commit() was not reached (an exception, an early return) and by the handler of
-// SIGINT, SIGTERM and SIGHUP (installed on first use; the signal is then re-raised with its
-// default action, so the exit status still says what killed the process). The destination is
-// therefore always either the old file or the complete new one.
+// SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM and SIGPIPE (installed on first use;
+// the signal is then re-raised with its default action, so the exit status still says what killed
+// the process). SIGXFSZ is ignored, so a file-size limit is a write error (EFBIG) that commit()
+// reports. The destination is therefore always either the old file or the complete new one.
 #pragma once
 
 #include <memory>

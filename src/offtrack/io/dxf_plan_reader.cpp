@@ -8,15 +8,15 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "offtrack/geom/core/vec.hpp"
+#include "offtrack/io/dxf_scan.hpp"
 #include "offtrack/io/plan.hpp"
+#include "offtrack/io/plan_extent.hpp"
 
 namespace offtrack::io::detail {
 
@@ -176,55 +176,10 @@ class Collector : public DL_CreationAdapter {
 
 }  // namespace
 
-namespace {
-
-/// dxflib allocates and zeroes the arrays of an entity from the count its file declares before
-/// reading one vertex (LWPOLYLINE 90; SPLINE 72, 73, 74; LEADER 76): a count of 2e9 in a 600-byte
-/// file took gigabytes and minutes (fuzzing: fuzz/regressions/plan/lwpolyline-count). Every
-/// vertex, knot or point takes at least one group of two lines, so a count above the file's
-/// group count is refused, at its line, before dxflib sees it.
-void check_declared_counts(const std::string& file, const std::string& text) {
-  std::vector<std::string_view> lines;
-  for (std::size_t at = 0; at <= text.size();) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string::npos) end = text.size();
-    std::string_view l(text.data() + at, end - at);
-    while (!l.empty() && (l.back() == '\r' || l.back() == ' ' || l.back() == '\t'))
-      l.remove_suffix(1);
-    while (!l.empty() && (l.front() == ' ' || l.front() == '\t')) l.remove_prefix(1);
-    lines.push_back(l);
-    at = end + 1;
-  }
-  const double groups = static_cast<double>(lines.size() / 2);
-  // Codes and counts read as dxflib reads them (atoi: "90.0" is code 90, "3e9" is 3).
-  const auto integer = [](std::string_view v) {
-    return std::strtol(std::string(v).c_str(), nullptr, 10);
-  };
-  std::string_view entity;
-  for (std::size_t i = 0; i + 1 < lines.size(); i += 2) {
-    const long code = integer(lines[i]);
-    const std::string_view value = lines[i + 1];
-    if (code == 0) {
-      entity = value;
-      continue;
-    }
-    const bool count = (entity == "LWPOLYLINE" && code == 90) ||
-                       (entity == "SPLINE" && (code == 72 || code == 73 || code == 74)) ||
-                       (entity == "LEADER" && code == 76);
-    if (!count) continue;
-    if (static_cast<double>(integer(value)) > groups)
-      throw InputError(Location{file, static_cast<int>(i + 2), 1}, "",
-                       fmt::format("{} declares {} (group {}), more than the whole file holds",
-                                   std::string(entity), integer(value), code),
-                       "the file is damaged: save the drawing again as ASCII DXF");
-  }
-}
-
-}  // namespace
-
 Plan read_dxf_plan(const std::string& file, const std::string& text,
                    const std::optional<std::string>& units, const Location& where) {
-  check_declared_counts(file, text);
+  // Lines, numbers and counts first (dxf_scan.hpp): dxflib trusts them.
+  scan_dxf(file, text);
   Collector c;
   DL_Dxf dxf;
   std::istringstream stream(text);
@@ -271,6 +226,7 @@ Plan read_dxf_plan(const std::string& file, const std::string& text,
     s.bulges = std::move(bul);
     plan.shapes.push_back(std::move(s));
   }
+  check_plan_extent(plan, where);
   localise(plan, where);
   return plan;
 }

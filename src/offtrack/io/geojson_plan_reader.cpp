@@ -7,7 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "offtrack/io/plan.hpp"
+#include "offtrack/io/plan_extent.hpp"
 
 namespace offtrack::io::detail {
 
@@ -15,22 +18,76 @@ namespace {
 
 using nlohmann::json;
 
+/// Nesting deeper than this is refused before parsing. A plan needs 5 levels (FeatureCollection,
+/// features, Feature, geometry, MultiPolygon coordinates: 4 more); GeometryCollections nest a
+/// few more. 100 000 levels overflowed the stack in the reader's recursion (issue 25).
+constexpr int max_geojson_depth = 64;
+
+/// Refuses nesting deeper than max_geojson_depth at its line:col, in one pass outside strings.
+void check_depth(const std::string& file, const std::string& text) {
+  int depth = 0, line = 1, col = 0;
+  bool in_string = false, escaped = false;
+  for (const char ch : text) {
+    ++col;
+    if (ch == '\n') {
+      ++line;
+      col = 0;
+    }
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (ch == '\\')
+        escaped = true;
+      else if (ch == '"')
+        in_string = false;
+      continue;
+    }
+    if (ch == '"') {
+      in_string = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > max_geojson_depth)
+        throw InputError(Location{file, line, col}, "",
+                         fmt::format("GeoJSON nested more than {} levels deep", max_geojson_depth),
+                         "a plan's FeatureCollection needs 5 levels: flatten the "
+                         "GeometryCollections");
+    } else if (ch == ']' || ch == '}') {
+      --depth;  // a stray close is the parser's error, at its position
+    }
+  }
+}
+
 struct Reader {
   const std::string& file;
   const Location& where;
   Plan& plan;
 
-  [[noreturn]] void fail(const std::string& what, const std::string& hint) const {
-    throw InputError(where, "", fmt::format("plan '{}': {}", file, what), hint);
+  /// `at` is the JSON path of the offending value ("features[3].geometry.coordinates[0]").
+  [[noreturn]] void fail(const std::string& at, const std::string& what,
+                         const std::string& hint) const {
+    throw InputError(where, "", fmt::format("plan '{}': {}: {}", file, at, what), hint);
+  }
+
+  /// The member `key` of object `o`, or nullptr (no copies: a copy per nesting level made
+  /// 5 000 nested GeometryCollections take 4.9 GB).
+  static const json* member(const json& o, const char* key) {
+    if (!o.is_object()) return nullptr;
+    const auto it = o.find(key);
+    return it == o.end() ? nullptr : &*it;
   }
 
   std::vector<geom::Vec2> positions(const json& a, const std::string& at) const {
-    if (!a.is_array()) fail(at + ": coordinates must be an array of positions", "[[x, y], ...]");
+    if (!a.is_array()) fail(at, "coordinates must be an array of positions", "[[x, y], ...]");
     std::vector<geom::Vec2> out;
-    for (const json& p : a) {
+    out.reserve(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const json& p = a[i];
       if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number())
-        fail(at + ": a position must be [x, y] numbers", "[[x, y], ...]");
-      out.emplace_back(p[0].get<double>(), p[1].get<double>());
+        fail(fmt::format("{}[{}]", at, i), "a position must be [x, y] numbers", "[[x, y], ...]");
+      const double x = p[0].get<double>(), y = p[1].get<double>();
+      if (!std::isfinite(x) || !std::isfinite(y))
+        fail(fmt::format("{}[{}]", at, i), "a coordinate must be a finite number",
+             "numbers must be below 1.8e308");
+      out.emplace_back(x, y);
     }
     return out;
   }
@@ -49,44 +106,58 @@ struct Reader {
     plan.shapes.push_back(std::move(s));
   }
 
-  void geometry(const json& g, const std::string& layer, const std::string& handle) const {
+  /// Arrays of `c`'s elements, each checked, as (element, its path).
+  template <class F>
+  void each_array(const json& c, const std::string& at, const char* what, F&& f) const {
+    if (!c.is_array()) fail(at, fmt::format("{} must be an array", what), "see RFC 7946");
+    for (std::size_t i = 0; i < c.size(); ++i) f(c[i], fmt::format("{}[{}]", at, i));
+  }
+
+  void geometry(const json& g, const std::string& layer, const std::string& handle,
+                const std::string& at) const {
     if (g.is_null()) return;
-    if (!g.is_object() || !g.contains("type") || !g["type"].is_string())
-      fail(handle + ": geometry without a type", "a GeoJSON geometry has a \"type\" member");
-    const std::string type = g["type"];
+    const json* t = member(g, "type");
+    if (!t || !t->is_string())
+      fail(at, "geometry without a type", "a GeoJSON geometry has a \"type\" member");
+    const std::string& type = t->get_ref<const std::string&>();
     if (type == "GeometryCollection") {
-      for (const json& sub : g.value("geometries", json::array())) geometry(sub, layer, handle);
+      const json* subs = member(g, "geometries");
+      if (!subs) return;
+      each_array(*subs, at + ".geometries", "geometries",
+                 [&](const json& sub, const std::string& sub_at) {
+                   geometry(sub, layer, handle, sub_at);
+                 });
       return;
     }
     if (type == "Point" || type == "MultiPoint") return;  // no extent to collide with
-    if (!g.contains("coordinates"))
-      fail(handle + ": " + type + " without coordinates", "add \"coordinates\"");
-    const json& c = g["coordinates"];
-    const std::string at = handle + " (" + type + ")";
+    const json* c = member(g, "coordinates");
+    if (!c) fail(at, type + " without coordinates", "add \"coordinates\"");
+    const std::string cat = at + ".coordinates";
     if (type == "LineString") {
-      add(positions(c, at), false, layer, handle, type);
+      add(positions(*c, cat), false, layer, handle, type);
     } else if (type == "MultiLineString" || type == "Polygon") {
-      if (!c.is_array()) fail(at + ": coordinates must be an array", "see RFC 7946");
-      for (const json& part : c) add(positions(part, at), type == "Polygon", layer, handle, type);
+      each_array(*c, cat, "coordinates", [&](const json& part, const std::string& part_at) {
+        add(positions(part, part_at), type == "Polygon", layer, handle, type);
+      });
     } else if (type == "MultiPolygon") {
-      if (!c.is_array()) fail(at + ": coordinates must be an array", "see RFC 7946");
-      for (const json& poly : c) {
-        if (!poly.is_array()) fail(at + ": a polygon must be an array of rings", "see RFC 7946");
-        for (const json& ring : poly) add(positions(ring, at), true, layer, handle, type);
-      }
+      each_array(*c, cat, "coordinates", [&](const json& poly, const std::string& poly_at) {
+        each_array(poly, poly_at, "a polygon", [&](const json& ring, const std::string& ring_at) {
+          add(positions(ring, ring_at), true, layer, handle, type);
+        });
+      });
     } else {
-      fail(at + ": unknown geometry type", "use LineString, MultiLineString or Polygon");
+      fail(at, "unknown geometry type '" + type + "'",
+           "use LineString, MultiLineString or Polygon");
     }
   }
 
-  void feature(const json& f, std::size_t index) const {
+  void feature(const json& f, std::size_t index, const std::string& at) const {
+    if (!f.is_object()) fail(at, "a feature must be an object", "{\"type\": \"Feature\", ...}");
     const std::string handle = fmt::format("feature {}", index);
     std::string layer = "0";
-    if (f.contains("properties") && f["properties"].is_object()) {
-      const json& p = f["properties"];
-      if (p.contains("layer") && p["layer"].is_string()) layer = p["layer"];
-    }
-    geometry(f.value("geometry", json()), layer, handle);
+    if (const json* p = member(f, "properties"))
+      if (const json* l = member(*p, "layer"); l && l->is_string()) layer = l->get<std::string>();
+    if (const json* g = member(f, "geometry")) geometry(*g, layer, handle, at + ".geometry");
   }
 };
 
@@ -94,6 +165,7 @@ struct Reader {
 
 Plan read_geojson_plan(const std::string& file, const std::string& text,
                        const std::optional<std::string>& units, const Location& where) {
+  check_depth(file, text);
   json doc;
   try {
     doc = json::parse(text);
@@ -106,27 +178,34 @@ Plan read_geojson_plan(const std::string& file, const std::string& text,
   Plan plan;
   plan.file = file;
   const Reader r{file, where, plan};
-  if (!doc.is_object() || !doc.contains("type"))
-    r.fail("not a GeoJSON object (no \"type\")", "give a FeatureCollection");
+  const json* type_member = Reader::member(doc, "type");
+  if (!type_member)
+    r.fail("the top level", "not a GeoJSON object (no \"type\")", "give a FeatureCollection");
+  const json* units_member = Reader::member(doc, "units");
   if (units) {
     plan.units = *units;
-  } else if (doc.contains("units") && doc["units"].is_string() &&
-             plan_units(doc["units"].get<std::string>())) {
-    plan.units = doc["units"].get<std::string>();
+  } else if (units_member && units_member->is_string() &&
+             plan_units(units_member->get<std::string>())) {
+    plan.units = units_member->get<std::string>();
   } else {
     throw InputError(where, "units", fmt::format("plan '{}' does not say its length unit", file),
                      "give the plan's units (units = \"m\", \"ft\", ... or --plan-units)");
   }
   plan.metres_per_unit = *plan_units(plan.units);
-  const std::string type = doc["type"].is_string() ? doc["type"].get<std::string>() : "";
+  const std::string type = type_member->is_string() ? type_member->get<std::string>() : "";
   if (type == "FeatureCollection") {
-    const json& features = doc.value("features", json::array());
-    for (std::size_t i = 0; i < features.size(); ++i) r.feature(features[i], i);
+    if (const json* features = Reader::member(doc, "features")) {
+      if (!features->is_array())
+        r.fail("features", "must be an array of features", "\"features\": [{...}, ...]");
+      for (std::size_t i = 0; i < features->size(); ++i)
+        r.feature((*features)[i], i, fmt::format("features[{}]", i));
+    }
   } else if (type == "Feature") {
-    r.feature(doc, 0);
+    r.feature(doc, 0, "the feature");
   } else {
-    r.geometry(doc, "0", "feature 0");
+    r.geometry(doc, "0", "feature 0", "the geometry");
   }
+  check_plan_extent(plan, where);
   localise(plan, where);
   return plan;
 }

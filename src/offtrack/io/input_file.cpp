@@ -8,6 +8,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <vector>
 
 namespace offtrack::io {
 
@@ -61,7 +63,32 @@ std::string read_all(int fd, const std::string& path, std::uintmax_t max_bytes,
   return text;
 }
 
+/// Every file read so far, by device and inode (what a link finally names), with its name.
+struct ReadFile {
+  dev_t dev;
+  ino_t ino;
+  std::string path;
+};
+std::mutex g_read_mutex;
+std::vector<ReadFile> g_read;
+
+void note_read(const struct stat& st, const std::string& path) {
+  const std::lock_guard<std::mutex> lock(g_read_mutex);
+  for (const ReadFile& r : g_read)
+    if (r.dev == st.st_dev && r.ino == st.st_ino) return;
+  g_read.push_back({st.st_dev, st.st_ino, path});
+}
+
 }  // namespace
+
+std::string input_named_by(const std::string& path) {
+  struct stat st {};
+  if (path.empty() || ::stat(path.c_str(), &st) != 0) return {};
+  const std::lock_guard<std::mutex> lock(g_read_mutex);
+  for (const ReadFile& r : g_read)
+    if (r.dev == st.st_dev && r.ino == st.st_ino) return r.path;
+  return {};
+}
 
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes,
                             const Location& where) {
@@ -95,6 +122,7 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes,
                                  named(path, where), kind_of(st.st_mode)),
                      "give a file, or '-' to read standard input");
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) too_large(path, max_bytes, where);
+  note_read(st, path);
   // Back to blocking reads (a regular file never blocks, but be explicit).
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   return read_all(fd, path, max_bytes, where);

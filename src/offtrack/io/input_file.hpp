@@ -17,4 +17,10 @@ namespace offtrack::io {
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes,
                             const Location& where = {});
 
+/// The file read by read_input_file() (this process, so far) that `path` names, through any
+/// links (same device and inode as what `path` finally names), or "" when it names none or does
+/// not exist. AtomicOutput refuses such a path as an output target: inputs are never outputs,
+/// whichever option, key or followed file named them.
+std::string input_named_by(const std::string& path);
+
 }  // namespace offtrack::io

@@ -10,7 +10,8 @@ namespace {
 
 std::string given(double value, double to_m) {
   if (to_m == 1.0) return fmt::format("{} m", value);
-  return fmt::format("{} ft = {} m", value, value * to_m);
+  if (to_m == 0.3048) return fmt::format("{} ft = {} m", value, value * to_m);
+  return fmt::format("{} x {} m = {} m", value, to_m, value * to_m);  // a plan's unit (mm, in)
 }
 
 }  // namespace

@@ -97,6 +97,11 @@ FollowSpec read_follow(const Table& seg, double to_m) {
       if (rows[i].size() != 2)
         throw t.error("points", fmt::format("point {} must be [x, y] (got {} numbers)", i + 1,
                                             rows[i].size()));
+      for (int j = 0; j < 2; ++j) {
+        const std::string problem = limits::offset_problem(rows[i][j], to_m, limits::max_coordinate);
+        if (!problem.empty())
+          throw t.error("points", fmt::format("point {}: {} {}", i + 1, j == 0 ? "x" : "y", problem));
+      }
       f.points.emplace_back(rows[i][0] * to_m, rows[i][1] * to_m);
     }
     if (f.points.size() < 2) throw t.error("points", "a polyline needs at least two points");
@@ -107,6 +112,11 @@ FollowSpec read_follow(const Table& seg, double to_m) {
   }
   if (auto b = t.optional_numbers("bulges")) {
     f.bulges = *b;
+    for (std::size_t i = 0; i < f.bulges.size(); ++i)
+      if (!std::isfinite(f.bulges[i]))
+        throw t.error("bulges", fmt::format("bulge {} must be a finite number (got {})", i + 1,
+                                            f.bulges[i]),
+                      "bulge = tan(sweep / 4): 0 straight, + counter-clockwise");
     if (!f.points.empty() && f.bulges.size() + 1 != f.points.size() &&
         f.bulges.size() != f.points.size())
       throw t.error("bulges",
@@ -134,7 +144,10 @@ PathFile path_from(const Table& root) {
     out.corners_where = root.location("corners");
   }
   if (root.has("speed_kmh")) {
-    out.speed = root.positive("speed_kmh", "speed in km/h") / 3.6;
+    const double v = root.positive("speed_kmh", "speed in km/h");
+    if (!(v >= 0.1 && v <= 300))  // issue 25: 1e300 km/h made infinite transitions
+      throw root.error("speed_kmh", fmt::format("must be a speed of 0.1 to 300 km/h (got {})", v));
+    out.speed = v / 3.6;
     out.speed_where = root.location("speed_kmh");
   }
   if (root.has("segment")) {

@@ -34,10 +34,19 @@ std::string existing_file(const Table& t, std::string_view key) {
   const std::string name = t.string(key);
   const std::string path = resolve(t.file(), name);
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw t.error(key, fmt::format("file '{}' not found (looked for '{}')", name, path),
-                  "paths are relative to the template file");
-  return path;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_regular_file(st)) return path;
+  // Say what is there when something is (issue 25: a FIFO, a directory, a link loop were all
+  // "not found").
+  std::string what = "not found";
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    what = fmt::format("cannot be opened ({})", ec.message());
+  else if (fs::is_directory(st))
+    what = "is a directory";
+  else if (fs::exists(st))
+    what = "is not a regular file (a FIFO, a device or a socket)";
+  throw t.error(key, fmt::format("file '{}' {} (looked for '{}')", name, what, path),
+                "paths are relative to the template file; give a regular file");
 }
 
 Located located(const Table& t, std::string_view key) {

@@ -84,10 +84,21 @@ VehicleFile vehicle_from(const Table& root) {
     out.vehicle.units.push_back(read_unit(units[i], i, units.size(), to_m));
   if (root.has("steer_rate_deg_s") && root.has("lock_to_lock_s"))
     throw root.error("lock_to_lock_s", "give steer_rate_deg_s or lock_to_lock_s, not both");
-  if (root.has("steer_rate_deg_s"))
-    out.steer_rate = geom::rad(root.positive("steer_rate_deg_s", "rate in degrees per second"));
+  // Ranges (issue 25): a steer rate of 1e-300 deg/s made transitions of 1e300 m ("too short for
+  // inf m") and hung analyze. Drivers turn the wheels at a few to a few hundred degrees per
+  // second; lock to lock takes a second to a minute.
+  if (root.has("steer_rate_deg_s")) {
+    const double r = root.positive("steer_rate_deg_s", "rate in degrees per second");
+    if (!(r >= 0.1 && r <= 1000))
+      throw root.error("steer_rate_deg_s",
+                       fmt::format("must be a steer rate of 0.1 to 1000 deg/s (got {})", r));
+    out.steer_rate = geom::rad(r);
+  }
   if (root.has("lock_to_lock_s")) {
     const double t = root.positive("lock_to_lock_s", "time in seconds");
+    if (!(t >= 0.1 && t <= 600))
+      throw root.error("lock_to_lock_s",
+                       fmt::format("must be a time of 0.1 s to 600 s (got {})", t));
     if (!out.vehicle.units.front().max_steer)
       throw root.error("lock_to_lock_s", "needs the first unit's max_steer_deg",
                        "or give steer_rate_deg_s");

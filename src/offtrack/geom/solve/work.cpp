@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "offtrack/geom/solve/adaptive.hpp"
+#include "offtrack/geom/swept/clearance.hpp"
 
 namespace offtrack::geom {
 namespace {
@@ -79,6 +80,32 @@ double estimate_sweep_work(const Vehicle& vehicle, const Path& path, double tole
     samples += 1 + seg.length * per_metre;
   }
   return samples * static_cast<double>(vehicle.size());
+}
+
+double estimate_obstacle_work(const std::vector<Obstacle>& obstacles, double tol) {
+  // As flatten() (clearance.cpp) counts: an arc of sweep 4 atan(b) on radius r = c / (2 sin(sweep/2))
+  // takes ceil(|sweep| / (2 acos(1 - tol / r))) chords; a straight piece one.
+  double vertices = 0;
+  for (const Obstacle& o : obstacles) {
+    const std::size_t n = o.points.size();
+    if (n == 0) continue;
+    vertices += 1;
+    const std::size_t count = o.closed ? n : n - 1;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double bulge = o.bulges.empty() ? 0.0 : o.bulges[i];
+      double pieces = 1;
+      if (bulge != 0) {
+        const double c = (o.points[(i + 1) % n] - o.points[i]).norm();
+        const double sweep = 4 * std::atan(std::abs(bulge));
+        const double r = c / (2 * std::sin(sweep / 2));
+        const double step = r > tol ? 2 * std::acos(1 - tol / r) : 1.5707963267948966;
+        pieces = std::max(1.0, std::ceil(sweep / step));
+        if (!std::isfinite(pieces)) pieces = 1e300;  // a zero step: refused by the cap
+      }
+      vertices += pieces;
+    }
+  }
+  return vertices;
 }
 
 void check_work(double estimate, double cap, const std::string& what, const std::string& hint) {

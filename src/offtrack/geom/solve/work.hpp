@@ -14,8 +14,10 @@
 // moment a cap is reached, so an estimate that is too low still cannot run away.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "offtrack/geom/path/path.hpp"
 #include "offtrack/geom/vehicle/vehicle.hpp"
@@ -28,6 +30,16 @@ inline constexpr double kMaxIntegrationWork = 2e6;
 inline constexpr double kMaxSweepWork = 1e6;
 /// Largest event-scan work: grid states x units (events.cpp keeps one state per grid step).
 inline constexpr double kMaxEventWork = 2e6;
+
+/// Largest plan-check work: obstacle vertices after flattening the plan's arcs (clearance.hpp:
+/// flatten(), chords of sagitta <= 1 mm). A circle of radius r takes ~pi sqrt(r / 2 mm) chords:
+/// one DXF CIRCLE of radius 4e12 m took 4.2 GB before the plan's extent was capped; 2e7 vertices
+/// keep the crossing grid of find_conflicts() below ~1.5 GB.
+inline constexpr double kMaxObstacleWork = 2e7;
+/// Most conflicts a plan check reports (and a sheet draws): each one is located by a scan of
+/// the trajectory's samples and drawn with its run, so 10^5 conflicts took 128 s and a 1.29 GB
+/// DXF. More than this many means a misplaced plan or the wrong obstacle layers.
+inline constexpr std::size_t kMaxConflicts = 1000;
 
 /// A job that needs more work than a cap allows. Derives from std::invalid_argument: it is bad
 /// input (exit code 2), and the message names the cap, the estimate and what to change.
@@ -42,6 +54,12 @@ double estimate_integration_work(const Vehicle& vehicle, const Path& path, doubl
 double estimate_event_work(const Vehicle& vehicle, const Path& path);
 /// Predicted envelope samples x units of sweep() at `tolerance` (metres).
 double estimate_sweep_work(const Vehicle& vehicle, const Path& path, double tolerance);
+
+struct Obstacle;  // swept/clearance.hpp
+
+/// Vertices of the obstacles after flatten() at `flatten_tolerance` (metres); exact up to
+/// rounding of each arc's chord count.
+double estimate_obstacle_work(const std::vector<Obstacle>& obstacles, double flatten_tolerance);
 
 /// Throws WorkLimitError when `estimate` exceeds `cap`; `what` names the work ("integration
 /// steps x units"), `hint` says how to change the input.

@@ -23,11 +23,16 @@ namespace offtrack::fuzz {
 
 namespace mutate {
 
-inline const char* const kNumbers[] = {
-    "nan",  "-nan",      "inf",         "-inf",    "1e400", "-1e400", "1e308", "-1e20",
-    "1e20", "4e12",      "1e11",        "1e10",    "0",     "-0",     "1e-320", "5e-324",
-    "-1",   "999999999", "2147483648",  "1e-300",  "1e300", "0.5",    "1,5",    "",
-    "3e9",  "-2147483649", "18446744073709551616", "1e9"};
+inline const char* const kNumbers[] = {"nan",        "-nan",        "inf",
+                                       "-inf",       "1e400",       "-1e400",
+                                       "1e308",      "-1e20",       "1e20",
+                                       "4e12",       "1e11",        "1e10",
+                                       "0",          "-0",          "1e-320",
+                                       "5e-324",     "-1",          "999999999",
+                                       "2147483648", "1e-300",      "1e300",
+                                       "0.5",        "1,5",         "",
+                                       "3e9",        "-2147483649", "18446744073709551616",
+                                       "1e9"};
 
 inline bool number_char(char c) {
   return (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
@@ -50,7 +55,8 @@ inline void nest(std::string& s, std::mt19937& rng) {
   const std::size_t at = s.find_first_of("[{", rng() % (s.size() + 1));
   if (at == std::string::npos) return;
   const int k = 1 + static_cast<int>(rng() % 200);
-  static const char* const kOpen[] = {"[", "{\"a\": ", "{\"type\": \"GeometryCollection\", \"geometries\": ["};
+  static const char* const kOpen[] = {
+      "[", "{\"a\": ", "{\"type\": \"GeometryCollection\", \"geometries\": ["};
   static const char* const kClose[] = {"]", "}", "]}"};
   const int kind = static_cast<int>(rng() % 3);
   std::string open, close;
@@ -58,19 +64,24 @@ inline void nest(std::string& s, std::mt19937& rng) {
     open += kOpen[kind];
     close += kClose[kind];
   }
-  // Close where the wrapped value ends: after its matching bracket (outside strings), or at the end.
+  // Close where the wrapped value ends: after its matching bracket (outside strings), or at the
+  // end.
   int depth = 0;
   bool str = false;
   std::size_t end = s.size();
   for (std::size_t i = at; i < s.size(); ++i) {
     const char c = s[i];
     if (str) {
-      if (c == '\\') ++i;
-      else if (c == '"') str = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        str = false;
       continue;
     }
-    if (c == '"') str = true;
-    else if (c == '[' || c == '{') ++depth;
+    if (c == '"')
+      str = true;
+    else if (c == '[' || c == '{')
+      ++depth;
     else if ((c == ']' || c == '}') && --depth == 0) {
       end = i + 1;
       break;
@@ -82,7 +93,8 @@ inline void nest(std::string& s, std::mt19937& rng) {
 
 /// Sets the value after a DXF count group to a large number.
 inline void count(std::string& s, std::mt19937& rng) {
-  static const char* const kCodes[] = {"\n90\n", "\n72\n", "\n73\n", "\n74\n", "\n76\n", "\n91\n", "\n93\n"};
+  static const char* const kCodes[] = {"\n90\n", "\n72\n", "\n73\n", "\n74\n",
+                                       "\n76\n", "\n91\n", "\n93\n"};
   const std::string code = kCodes[rng() % 7];
   std::size_t at = s.find(code, rng() % (s.size() + 1));
   if (at == std::string::npos) at = s.find(code);
@@ -106,7 +118,8 @@ inline void repeat(std::string& s, std::mt19937& rng, std::size_t max_size) {
   const std::string piece = s.substr(b, e - b);
   const int n = 1 + static_cast<int>(rng() % 64);
   std::string copies;
-  for (int i = 0; i < n && s.size() + copies.size() + piece.size() <= max_size; ++i) copies += piece;
+  for (int i = 0; i < n && s.size() + copies.size() + piece.size() <= max_size; ++i)
+    copies += piece;
   s.insert(e, copies);
 }
 
@@ -127,11 +140,21 @@ inline std::size_t mutate_plan(std::uint8_t* data, std::size_t size, std::size_t
   if (choice < 3 || size < 2) return LLVMFuzzerMutate(data, size, max_size);
   std::string s(reinterpret_cast<const char*>(data) + 1, size - 1);
   switch (choice) {
-    case 3: mutate::replace_number(s, rng); break;
-    case 4: mutate::nest(s, rng); break;
-    case 5: mutate::count(s, rng); break;
-    case 6: mutate::repeat(s, rng, max_size); break;
-    default: mutate::long_line(s, rng); break;
+    case 3:
+      mutate::replace_number(s, rng);
+      break;
+    case 4:
+      mutate::nest(s, rng);
+      break;
+    case 5:
+      mutate::count(s, rng);
+      break;
+    case 6:
+      mutate::repeat(s, rng, max_size);
+      break;
+    default:
+      mutate::long_line(s, rng);
+      break;
   }
   if (s.size() + 1 > max_size) s.resize(max_size - 1);
   std::memcpy(data + 1, s.data(), s.size());

@@ -35,7 +35,7 @@ int run_and_kill(const std::vector<std::string>& args, int sig, std::chrono::mil
     argv.push_back(nullptr);
     if (std::freopen("/dev/null", "w", stdout) == nullptr) ::_exit(127);
     if (std::freopen("/dev/null", "w", stderr) == nullptr) ::_exit(127);
-    const struct rlimit no_core {0, 0};  // SIGQUIT's default action dumps core
+    const struct rlimit no_core { 0, 0 };  // SIGQUIT's default action dumps core
     ::setrlimit(RLIMIT_CORE, &no_core);
     ::execv(binary.c_str(), argv.data());
     ::_exit(127);
@@ -121,14 +121,14 @@ TEST_CASE("cli.signals.file_size_limit_is_a_write_error") {
   REQUIRE(pid >= 0);
   if (pid == 0) {
     std::string binary = OFFTRACK_BINARY;
-    std::vector<std::string> args{binary, "trace", "--vehicle", v,  "--path",
-                                  p,      "--step", "0.5",      "-o", out};
+    std::vector<std::string> args{binary, "trace",  "--vehicle", v,    "--path",
+                                  p,      "--step", "0.5",       "-o", out};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     if (std::freopen("/dev/null", "w", stdout) == nullptr) ::_exit(127);
     if (std::freopen(tmp.path("err.txt").c_str(), "w", stderr) == nullptr) ::_exit(127);
-    const struct rlimit small {65536, 65536};  // 64 KiB: the CSV is ~1 MB
+    const struct rlimit small { 65536, 65536 };  // 64 KiB: the CSV is ~1 MB
     ::setrlimit(RLIMIT_FSIZE, &small);
     ::execv(binary.c_str(), argv.data());
     ::_exit(127);

@@ -53,8 +53,9 @@ void check_job(const geom::Vehicle& vehicle, const geom::Path& path, double solv
   if (events > geom::kMaxEventWork)
     throw InputError(
         {}, "",
-        fmt::format("work cap: the event scan{} needs {:.3g} states x units, over the cap of {:.3g}",
-                    runs ? " of the maneuver and its [[run]]s" : "", events, geom::kMaxEventWork),
+        fmt::format(
+            "work cap: the event scan{} needs {:.3g} states x units, over the cap of {:.3g}",
+            runs ? " of the maneuver and its [[run]]s" : "", events, geom::kMaxEventWork),
         what_to_change(path, "", 0));
   if (envelope_tolerance_m > 0) {
     const double sweep =

@@ -54,9 +54,8 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
   const bool clearance_given = a.clearance_option && a.clearance_option->count() > 0;
   if (clearance_given) {
     // The range of the template's [plan] clearance (template_file.cpp): 0, or 1 mm to 100 m.
-    r.clearance = a.clearance == 0
-                      ? 0.0
-                      : require_length(a.clearance, to_m, {1e-3, 100.0}, "--clearance");
+    r.clearance =
+        a.clearance == 0 ? 0.0 : require_length(a.clearance, to_m, {1e-3, 100.0}, "--clearance");
   } else if (t) {
     r.clearance = t->clearance;
   }
@@ -67,7 +66,7 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
     for (std::size_t i = 0; ok && i < 3; ++i) {
       char* end = nullptr;
       v[i] = std::strtod(parts[i].c_str(), &end);
-      ok = end && *end == '\0' && std::isfinite(v[i]);
+      ok = end && end != parts[i].c_str() && *end == '\0';  // inf, nan: the ranges below
     }
     if (!ok)
       throw InputError({}, "--place", fmt::format("expected x,y,rotation_deg (got {})", a.place),

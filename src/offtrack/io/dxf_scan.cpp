@@ -60,13 +60,13 @@ void scan_dxf(const std::string& file, const std::string& text) {
     if (end == std::string::npos) end = text.size();
     const std::string_view raw(text.data() + at, end - at);
     if (raw.size() > max_dxf_line)
-      throw InputError(Location{file, static_cast<int>(lines.size() + 1),
-                                static_cast<int>(max_dxf_line + 1)},
-                       "",
-                       fmt::format("a DXF line of {} characters, more than the {} a line may hold",
-                                   raw.size(), max_dxf_line),
-                       "DXF writes one group code or value a line: shorten the text on this line, "
-                       "or save the drawing again as ASCII DXF");
+      throw InputError(
+          Location{file, static_cast<int>(lines.size() + 1), static_cast<int>(max_dxf_line + 1)},
+          "",
+          fmt::format("a DXF line of {} characters, more than the {} a line may hold", raw.size(),
+                      max_dxf_line),
+          "DXF writes one group code or value a line: shorten the text on this line, "
+          "or save the drawing again as ASCII DXF");
     if (raw.find('\0') != std::string_view::npos)
       throw InputError(Location{file, static_cast<int>(lines.size() + 1), 1}, "",
                        "a NUL byte in a DXF line: this is not an ASCII DXF",

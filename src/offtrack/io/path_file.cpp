@@ -98,9 +98,11 @@ FollowSpec read_follow(const Table& seg, double to_m) {
         throw t.error("points", fmt::format("point {} must be [x, y] (got {} numbers)", i + 1,
                                             rows[i].size()));
       for (int j = 0; j < 2; ++j) {
-        const std::string problem = limits::offset_problem(rows[i][j], to_m, limits::max_coordinate);
+        const std::string problem =
+            limits::offset_problem(rows[i][j], to_m, limits::max_coordinate);
         if (!problem.empty())
-          throw t.error("points", fmt::format("point {}: {} {}", i + 1, j == 0 ? "x" : "y", problem));
+          throw t.error("points",
+                        fmt::format("point {}: {} {}", i + 1, j == 0 ? "x" : "y", problem));
       }
       f.points.emplace_back(rows[i][0] * to_m, rows[i][1] * to_m);
     }
@@ -114,8 +116,8 @@ FollowSpec read_follow(const Table& seg, double to_m) {
     f.bulges = *b;
     for (std::size_t i = 0; i < f.bulges.size(); ++i)
       if (!std::isfinite(f.bulges[i]))
-        throw t.error("bulges", fmt::format("bulge {} must be a finite number (got {})", i + 1,
-                                            f.bulges[i]),
+        throw t.error("bulges",
+                      fmt::format("bulge {} must be a finite number (got {})", i + 1, f.bulges[i]),
                       "bulge = tan(sweep / 4): 0 straight, + counter-clockwise");
     if (!f.points.empty() && f.bulges.size() + 1 != f.points.size() &&
         f.bulges.size() != f.points.size())

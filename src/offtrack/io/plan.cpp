@@ -85,7 +85,8 @@ Plan read_plan(const std::string& file, const std::optional<std::string>& units,
     return detail::read_geojson_plan(file, text, units, where);
   // An ASCII DXF starts with group code 0 and SECTION (possibly after 999 comments); a binary
   // DXF with its sentinel, which the DXF reader refuses by name.
-  if (text.starts_with("AutoCAD Binary DXF")) return detail::read_dxf_plan(file, text, units, where);
+  if (text.starts_with("AutoCAD Binary DXF"))
+    return detail::read_dxf_plan(file, text, units, where);
   if (head.find("SECTION") != std::string::npos && first != std::string::npos &&
       (head[first] == '0' || head.compare(first, 3, "999") == 0))
     return detail::read_dxf_plan(file, text, units, where);

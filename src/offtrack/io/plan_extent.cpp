@@ -64,13 +64,13 @@ void check_plan_extent(const Plan& plan, const Location& where) {
       const geom::Vec2& q = outside(p) ? p : far;
       throw InputError(
           where, "",
-          fmt::format("plan '{}': entity {} ({}) on layer '{}' reaches ({:g}, {:g}) {}, farther "
-                      "than {} in x or y from the middle of the plan's other vertices ({:g}, {:g})",
-                      plan.file, s.handle, s.entity, s.layer, q.x(), q.y(),
-                      q == p ? fmt::format("at its vertex {}", i + 1)
-                             : fmt::format("with the bulge {:g} after its vertex {}", s.bulges[i],
-                                           i + 1),
-                      limits::format_metres(cap), m.x(), m.y()),
+          fmt::format(
+              "plan '{}': entity {} ({}) on layer '{}' reaches ({:g}, {:g}) {}, farther "
+              "than {} in x or y from the middle of the plan's other vertices ({:g}, {:g})",
+              plan.file, s.handle, s.entity, s.layer, q.x(), q.y(),
+              q == p ? fmt::format("at its vertex {}", i + 1)
+                     : fmt::format("with the bulge {:g} after its vertex {}", s.bulges[i], i + 1),
+              limits::format_metres(cap), m.x(), m.y()),
           "a plan covers at most 100 000 km around its drawing: delete the stray entity, or check "
           "the plan's units");
     }

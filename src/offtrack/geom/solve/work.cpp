@@ -83,8 +83,8 @@ double estimate_sweep_work(const Vehicle& vehicle, const Path& path, double tole
 }
 
 double estimate_obstacle_work(const std::vector<Obstacle>& obstacles, double tol) {
-  // As flatten() (clearance.cpp) counts: an arc of sweep 4 atan(b) on radius r = c / (2 sin(sweep/2))
-  // takes ceil(|sweep| / (2 acos(1 - tol / r))) chords; a straight piece one.
+  // As flatten() (clearance.cpp) counts: an arc of sweep 4 atan(b) on radius r = c / (2
+  // sin(sweep/2)) takes ceil(|sweep| / (2 acos(1 - tol / r))) chords; a straight piece one.
   double vertices = 0;
   for (const Obstacle& o : obstacles) {
     const std::size_t n = o.points.size();

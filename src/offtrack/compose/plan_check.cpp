@@ -61,6 +61,10 @@ PlanCheck check_plan(const PlanRequest& r, const geom::Vec2& path_origin,
                    "conflicts",
                    "so many conflicts mean a misplaced plan (check --place and the plan's units) "
                    "or the wrong --obstacles layers");
+  geom::check_work(
+      static_cast<double>(found.size()) * static_cast<double>(swept.samples.size()),
+      geom::kMaxLocateWork, "conflict x sample tests to locate the conflicts",
+      "a long path with many conflicts: check the plan's placement, or split the path");
   geom::locate(found, traj, swept.samples, c.clearance, swept.tolerance);
   for (geom::Conflict& k : found) {
     PlanConflict pc;

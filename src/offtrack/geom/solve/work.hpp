@@ -41,6 +41,10 @@ inline constexpr double kMaxObstacleWork = 2e7;
 /// DXF. More than this many means a misplaced plan or the wrong obstacle layers.
 inline constexpr std::size_t kMaxConflicts = 1000;
 
+/// Largest conflict-location work: conflicts x trajectory samples (locate() in clearance.hpp
+/// tests each conflict's run against the bodies at every sample).
+inline constexpr double kMaxLocateWork = 1e8;
+
 /// A job that needs more work than a cap allows. Derives from std::invalid_argument: it is bad
 /// input (exit code 2), and the message names the cap, the estimate and what to change.
 class WorkLimitError : public std::invalid_argument {

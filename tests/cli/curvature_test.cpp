@@ -68,7 +68,13 @@ TEST_CASE("cli.curvature.bad_input_exit_2") {
   };
   const std::vector<Bad> cases = {
       {{"--tractrix", "linear", "--a", "0", "--s", "1"}, "--a"},
-      {{"--tractrix", "linear", "--a", "-2", "--s", "1"}, "positive"},
+      {{"--tractrix", "linear", "--a", "-2", "--s", "1"},
+       "option '--a': must be a length of 1 mm to 100 km (got -2 m)"},
+      // Issue 25: --ra nan was an internal error (exit 3); lengths have the files' ranges.
+      {{"--tractrix", "inner", "--a", "1", "--ra", "nan", "--phi", "10"},
+       "option '--ra': must be a length of 1 mm to 100 km (got nan m)"},
+      {{"--tractrix", "outer", "--a", "1", "--ra", "1e300", "--phi", "10"},
+       "option '--ra': must be a length of 1 mm to 100 km (got 1e+300 m)"},
       {{"--tractrix", "inner", "--a", "3", "--ra", "3", "--phi", "10"},
        "the closed forms need r_A > a"},
       {{"--tractrix", "outer", "--a", "3", "--ra", "2", "--phi", "10"},

@@ -9,6 +9,7 @@
 #include "offtrack/geom/solve/piecewise_model.hpp"
 #include "offtrack/geom/solve/solve.hpp"
 #include "offtrack/geom/solve/work.hpp"
+#include "offtrack/geom/swept/clearance.hpp"
 #include "offtrack/geom/swept/swept.hpp"
 #include "vehicles.hpp"
 
@@ -133,4 +134,33 @@ TEST_CASE("geom.work.check_work_names_the_cap_and_the_estimate") {
   CHECK_NOTHROW(geom::check_work(10, 100, "samples", "shorten the path"));
   CHECK_THROWS_WITH(geom::check_work(1e7, 1e6, "samples", "shorten the path"),
                     "the job needs about 1e+07 samples, over the cap of 1e+06 (shorten the path)");
+}
+
+TEST_CASE("geom.work.obstacle_estimate_counts_the_flattened_vertices") {
+  // Issue 25: the plan check's obstacle work is the vertex count of flatten(); the estimate must
+  // match it (the count of chords per arc is the same formula, so equal up to the rounding of
+  // ceil at an exact integer), for straight pieces, small and large bulges, both signs, closed
+  // circles of radii from 1 m to 4e7 m and an open polyline.
+  std::vector<geom::Obstacle> cases;
+  for (double r : {1.0, 50.0, 1e4, 4e7}) {
+    geom::Obstacle circle;
+    circle.points = {{r, 0}, {-r, 0}};
+    circle.bulges = {1.0, 1.0};
+    circle.closed = true;
+    cases.push_back(circle);
+  }
+  geom::Obstacle poly;
+  poly.points = {{0, 0}, {10, 0}, {10, 10}, {0, 30}, {-5, 2}};
+  poly.bulges = {0.0, 0.3, -2.5, 1e-3, 0.0};
+  cases.push_back(poly);
+  for (const geom::Obstacle& o : cases) {
+    const double actual = static_cast<double>(geom::flatten(o, 0.001).size());
+    const double estimate = geom::estimate_obstacle_work({o}, 0.001);
+    INFO("vertices " << actual << ", estimate " << estimate);
+    CHECK(estimate >= actual);
+    CHECK(estimate <= actual + 2.0 * static_cast<double>(o.points.size()));
+  }
+  // The circle of radius 4e7 m: ~pi sqrt(r / 2 mm) = 4.4e5 chords (the closed form of the count).
+  const double big = geom::estimate_obstacle_work({cases[3]}, 0.001);
+  CHECK(big == Approx(geom::pi * std::sqrt(4e7 / 0.002)).epsilon(1e-3));
 }

@@ -32,9 +32,10 @@ inline constexpr double kMaxSweepWork = 1e6;
 inline constexpr double kMaxEventWork = 2e6;
 
 /// Largest plan-check work: obstacle vertices after flattening the plan's arcs (clearance.hpp:
-/// flatten(), chords of sagitta <= 1 mm). A circle of radius r takes ~pi sqrt(r / 2 mm) chords:
-/// one DXF CIRCLE of radius 4e12 m took 4.2 GB before the plan's extent was capped; 2e7 vertices
-/// keep the crossing grid of find_conflicts() below ~1.5 GB.
+/// flatten(), chords of sagitta <= 1 mm, one obstacle at a time). A circle of radius r takes
+/// ~pi sqrt(r / 2 mm) chords: one DXF CIRCLE of radius 4e12 m took 4.2 GB and 59 s before the
+/// plan's extent was capped (plan_extent.hpp: r <= 1e8 m, <= 7e5 chords, 11 MB a circle). At the
+/// cap, 45 circles of radius 4e7 m round the site: 0.47 s CPU, 24 MB (issue 25, measured).
 inline constexpr double kMaxObstacleWork = 2e7;
 /// Most conflicts a plan check reports (and a sheet draws): each one is located by a scan of
 /// the trajectory's samples and drawn with its run, so 10^5 conflicts took 128 s and a 1.29 GB

@@ -20,7 +20,7 @@
 namespace offtrack::render::test {
 
 /// The repository's styles/ folder, and a shipped style by name.
-inline const std::string styles_dir = std::string(OFFTRACK_SOURCE_DIR) + "/styles";
+inline const std::string styles_dir = OFFTRACK_SOURCE_DIR "/styles";
 inline Style style_named(const std::string& name) {
   return compose::read_style(compose::find_style(name, styles_dir));
 }

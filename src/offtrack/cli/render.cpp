@@ -137,8 +137,12 @@ int run(const RenderArgs& a) {
   // computed here, once, and the sheet is built on it.
   const render::PageSetup page = compose::sheet_page(t, choices);
   if (format == render::Format::png) render::validate_dpi(a.dpi, page, "--dpi");
+  WorkTally tally;  // the caps bound the maneuver and its [[run]]s together
   check_job(t.vehicle.vehicle, t.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
-            "--tolerance");
+            "--tolerance", &tally);
+  for (const io::TemplateRun& r : t.runs)
+    check_job(r.vehicle.vehicle, r.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
+              "--tolerance", &tally);
   const compose::Sheet sheet = compose::build_sheet(t, style, choices, page);
 
   report_events(sheet.trajectory, t.units);

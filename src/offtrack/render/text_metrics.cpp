@@ -23,7 +23,7 @@ class Faces {
     if (FT_Init_FreeType(&library_) != 0) throw std::runtime_error("FreeType: cannot initialise");
     for (FontFace f : {FontFace::regular, FontFace::bold, FontFace::mono, FontFace::serif,
                        FontFace::serif_italic}) {
-      const std::string path = std::string(OFFTRACK_FONT_DIR) + "/" + font_file(f);
+      const std::string path = fmt::format("{}/{}", OFFTRACK_FONT_DIR, font_file(f));
       FT_Face face = nullptr;
       if (FT_New_Face(library_, path.c_str(), 0, &face) != 0)
         throw std::runtime_error(fmt::format(

@@ -314,9 +314,7 @@ int run(const AnalyzeOptions& o) {
 
   const PlanCheck check =
       check_plan(o.plan, in.plan ? &*in.plan : nullptr, in.origin, traj, swept, units);
-  for (const auto& c : check.conflicts)
-    warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
-                     c.conflict.max_intrusion / to_m, unit_symbol(units)));
+  warn_conflicts(check, "");
   std::vector<RunReport> runs;
   for (const io::TemplateRun& run : in.runs) {
     check_job(run.vehicle.vehicle, run.path, geom::SolveOptions{}.tolerance, "", tolerance,
@@ -328,9 +326,7 @@ int run(const AnalyzeOptions& o) {
     geom::SweptPath rs = geom::sweep(rt, sw);
     geom::Metrics rm = geom::analyze(rt, rs, step_m);
     PlanCheck rc = check_plan(o.plan, in.plan ? &*in.plan : nullptr, run.origin, rt, rs, units);
-    for (const auto& c : rc.conflicts)
-      warn(fmt::format("conflict ({}): layer {} entity {}: {:.3f} {} past the line", run.name,
-                       c.layer, c.handle, c.conflict.max_intrusion / to_m, unit_symbol(units)));
+    warn_conflicts(rc, run.name);
     runs.push_back(RunReport{&run, std::move(rt), std::move(rs), std::move(rm), std::move(rc)});
   }
   const Result r{o, in, traj, swept, m, units, step_m, check, in.notes, in.origin, runs};

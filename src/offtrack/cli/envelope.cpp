@@ -5,8 +5,12 @@
 //   - one LineString per track (SweptPath::tracks, in their order), properties kind (lead_point,
 //     wheel, body_corner, hitch), name, unit (1-based) and, on the three standard template paths,
 //     standard = "front_overhang" | "outer_front_wheel" | "inner_rear_wheel".
-// Coordinates are local x east / y north in `--units` (default: the path file's); the collection's
-// "units" member names the unit. `--tolerance` is the envelope's error bound in metres at full
+//   - with a plan: the tyre paths (kind = "tyre_paths", geom/swept/overrun.hpp), the clearance
+//     region (kind = "clearance") and one Polygon per overrun (kind = "overrun": layer, handle,
+//     by, depth, area, length, s_from, s_to).
+// Coordinates are local x east / y north in `--units` (default: the path file's); with a plan,
+// plan coordinates in the plan's units when they are m or ft. The collection's "units" member
+// names the unit. `--tolerance` is the envelope's error bound in metres at full
 // scale (default 0.005, at least 1e-5). The output is deterministic and written atomically.
 #include <fmt/format.h>
 
@@ -127,14 +131,17 @@ int run(const EnvelopeOptions& o) {
   const PlanCheck check =
       check_plan(o.plan, in.plan ? &*in.plan : nullptr, in.origin, traj, swept, units);
   const ToPlan to_plan{in.origin + check.place, check.rotation};
-  for (const auto& c : check.conflicts)
-    warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
-                     c.conflict.max_intrusion / to_m, unit_symbol(units)));
+  warn_conflicts(check, "");
 
-  io::GeoJsonWriter g(out.stream(), units);
+  // With a plan, the plan's coordinates and (when GeoJSON can name it: m or ft) its units.
+  Units gunits = units;
+  if (check.active)
+    if (const auto pu = parse_units(check.plan.units)) gunits = *pu;
+  const double gm = metres_per(gunits);
+  io::GeoJsonWriter g(out.stream(), gunits);
   g.polygons(to_plan.polygons(swept.envelope), {{"kind", std::string("envelope")},
-                                                {"area", swept.area / (to_m * to_m)},
-                                                {"tolerance", swept.tolerance / to_m}});
+                                                {"area", swept.area / (gm * gm)},
+                                                {"tolerance", swept.tolerance / gm}});
   for (const geom::Track& t : swept.tracks) {
     io::GeoJsonProperties p{{"kind", std::string(kind_name(t.kind))},
                             {"name", t.name},
@@ -148,18 +155,26 @@ int run(const EnvelopeOptions& o) {
   }
   if (check.clearance > 0)
     g.polygons(to_plan.polygons(check.region), {{"kind", std::string("clearance")},
-                                                {"clearance", check.clearance / to_m},
-                                                {"error", check.arc_tolerance / to_m}});
-  for (const auto& c : check.conflicts) {
-    std::vector<geom::Vec2> pts;
-    for (const auto& q : c.conflict.run) pts.push_back(to_plan(q));
-    g.line_string(pts, {{"kind", std::string("conflict")},
-                        {"layer", c.layer},
-                        {"handle", c.handle},
-                        {"max_intrusion", c.conflict.max_intrusion / to_m},
-                        {"s_from", c.conflict.s_from / to_m},
-                        {"s_to", c.conflict.s_to / to_m}});
-  }
+                                                {"clearance", check.clearance / gm},
+                                                {"error", check.arc_tolerance / gm}});
+  if (check.active)
+    g.polygons(to_plan.polygons(check.tyres),
+               {{"kind", std::string("tyre_paths")},
+                {"tyre_width_default",
+                 check.tyre_width_defaulted ? check.tyre_width_default / gm : 0.0}});
+  for (const auto& c : check.conflicts)
+    g.polygons(to_plan.polygons({c.overrun.part}), {{"kind", std::string("overrun")},
+                                                    {"layer", c.layer},
+                                                    {"handle", c.handle},
+                                                    {"by", std::string(c.overrun.wheels
+                                                                           ? "wheels"
+                                                                           : "body")},
+                                                    {"depth", c.overrun.depth / gm},
+                                                    {"max_intrusion", c.overrun.depth / gm},
+                                                    {"area", c.overrun.area / (gm * gm)},
+                                                    {"length", c.overrun.length / gm},
+                                                    {"s_from", c.overrun.s_from / to_m},
+                                                    {"s_to", c.overrun.s_to / to_m}});
   g.finish();
   out.commit();
   return o.plan.strict && !check.conflicts.empty() ? exit_check_failed : exit_ok;

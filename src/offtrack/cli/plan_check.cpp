@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "offtrack/base/error.hpp"
+#include "offtrack/cli/diagnostics.hpp"
 #include "offtrack/cli/options.hpp"
+#include "offtrack/io/plan.hpp"
 
 namespace offtrack::cli {
 
@@ -18,9 +20,11 @@ void add_plan_options(CLI::App* app, PlanArgs& a, bool strict) {
                   "the plan's length unit when the file does not say (m, mm, cm, ft, in, us_ft)");
   app->add_option("--obstacles", a.obstacles,
                   "plan layers whose lines and polygons the vehicle must clear (comma-separated)");
-  a.clearance_option =
-      app->add_option("--clearance", a.clearance,
-                      "clearance added round the swept envelope, in the output units (default 0)");
+  a.clearance_option = app->add_option(
+      "--clearance", a.clearance,
+      "clearance added round the swept envelope: a length with its unit (0.5m, 18in, 1.5ft); a "
+      "bare number is in the plan's units when a plan is given, else the output units (default "
+      "0)");
   app->add_option(
       "--place", a.place,
       "x,y,rotation_deg: where the maneuver's origin lies in plan coordinates (plan units)");
@@ -40,18 +44,31 @@ std::vector<std::string> split(const std::string& s) {
 
 }  // namespace
 
+double parse_length(const std::string& text, const std::string& option, double bare_to_m,
+                    const std::string& bare_unit) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  std::string unit(end ? end : "");
+  unit.erase(0, unit.find_first_not_of(' '));
+  unit.erase(unit.find_last_not_of(' ') + 1);
+  if (end == begin || !std::isfinite(v) || v < 0)
+    throw InputError({}, option, fmt::format("must be a finite length >= 0 (got '{}')", text),
+                     "e.g. 0.5m, 18in or 1.5ft");
+  if (unit.empty()) return v * bare_to_m;
+  const std::optional<double> k = io::plan_units(unit);
+  if (!k)
+    throw InputError({}, option, fmt::format("unknown length unit '{}' in '{}'", unit, text),
+                     fmt::format("use m, mm, cm, ft, in or us_ft, or a bare number ({})",
+                                 bare_unit));
+  return v * *k;
+}
+
 compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, Units units) {
   compose::PlanRequest r;
   const double to_m = metres_per(units);
   const bool clearance_given = a.clearance_option && a.clearance_option->count() > 0;
-  if (clearance_given) {
-    if (!(std::isfinite(a.clearance) && a.clearance >= 0))
-      throw InputError({}, "--clearance",
-                       fmt::format("must be a finite length >= 0 (got {})", a.clearance));
-    r.clearance = a.clearance * to_m;
-  } else if (t) {
-    r.clearance = t->clearance;
-  }
+  if (!clearance_given && t) r.clearance = t->clearance;
   if (!a.place.empty()) {
     const std::vector<std::string> parts = split(a.place);
     double v[3];
@@ -75,11 +92,19 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
         a.plan, a.plan_units.empty() ? std::nullopt : std::optional<std::string>(a.plan_units),
         Location{a.plan, 0, 0});
     if (!a.place.empty()) r.place *= r.plan->metres_per_unit;
+    if (clearance_given)
+      r.clearance = parse_length(a.clearance, "--clearance", r.plan->metres_per_unit,
+                                 "the plan's unit, " + r.plan->units);
     r.obstacles = split(a.obstacles);
     r.show = r.obstacles;  // a plan from the command line: its obstacles are what is shown
     return r;
   }
   if (!a.place.empty()) r.place *= t ? t->plan.metres_per_unit : to_m;
+  if (clearance_given)
+    r.clearance = t ? parse_length(a.clearance, "--clearance", t->plan.metres_per_unit,
+                                   "the plan's unit, " + t->plan.units)
+                    : parse_length(a.clearance, "--clearance", to_m,
+                                   "the output unit, " + std::string(unit_symbol(units)));
   if (!a.plan_units.empty())
     throw InputError({}, "--plan-units", "needs --plan", "give the plan file with --plan");
   if (!t) {
@@ -89,6 +114,8 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
   }
   r.plan = t->plan;
   r.show = t->show;
+  for (const io::TemplateObstacle& e : t->obstacle_specs)
+    r.specs.push_back({e.layer, e.side, e.kind, e.mountable, e.where});
   r.pass_through = t->pass_through;
   if (!a.obstacles.empty()) {
     r.obstacles = split(a.obstacles);
@@ -110,8 +137,13 @@ void write_conflicts(io::JsonWriter& w, const PlanCheck& c, Units units) {
   w.key("clearance");
   w.value(c.clearance / to_m);
   if (!c.active) return;
+  const double k = c.plan.metres_per_unit;  // outputs in the plan's units and coordinates
   w.key("clearance_error");
   w.value(c.arc_tolerance / to_m);
+  w.key("plan_units");
+  w.value(c.plan.units);
+  w.key("tyre_width_default");
+  w.value(c.tyre_width_defaulted ? c.tyre_width_default / k : 0.0);
   w.key("conflicts");
   w.begin_array();
   for (const PlanConflict& p : c.conflicts) {
@@ -120,37 +152,83 @@ void write_conflicts(io::JsonWriter& w, const PlanCheck& c, Units units) {
     w.value(p.layer);
     w.key("handle");
     w.value(p.handle);
-    w.key("s_from");
-    w.value(p.conflict.s_from / to_m);
-    w.key("s_to");
-    w.value(p.conflict.s_to / to_m);
+    w.key("chain");
+    w.begin_array();
+    for (const std::string& h : p.chain) w.value(h);
+    w.end_array();
+    w.key("kind");
+    w.value(p.kind);
+    w.key("by");
+    w.value(std::string(p.overrun.wheels ? "wheels" : "body"));
+    w.key("mountable");
+    w.value(p.mountable);
+    w.key("depth");
+    w.value(p.overrun.depth / k);
     w.key("max_intrusion");
-    w.value(p.conflict.max_intrusion / to_m);
+    w.value(p.overrun.depth / k);
+    w.key("area");
+    w.value(p.overrun.area / (k * k));
+    w.key("length");
+    w.value(p.overrun.length / k);
     w.key("x");
-    w.value(p.plan_xy.x() / to_m);
+    w.value(p.plan_xy.x() / k);
     w.key("y");
-    w.value(p.plan_xy.y() / to_m);
+    w.value(p.plan_xy.y() / k);
+    w.key("s_from");
+    w.value(p.overrun.s_from / to_m);
+    w.key("s_to");
+    w.value(p.overrun.s_to / to_m);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("clearances");
+  w.begin_array();
+  for (const compose::PlanClearance& p : c.clearances) {
+    w.begin_object(true);
+    w.key("layer");
+    w.value(p.layer);
+    w.key("handle");
+    w.value(p.handle);
+    w.key("kind");
+    w.value(p.kind);
+    w.key("min_clearance");
+    w.value(p.min_clearance / k);
+    w.key("x");
+    w.value(p.plan_xy.x() / k);
+    w.key("y");
+    w.value(p.plan_xy.y() / k);
     w.end_object();
   }
   w.end_array();
 }
 
+void warn_conflicts(const PlanCheck& c, const std::string& run) {
+  const double k = c.plan.metres_per_unit;
+  for (const PlanConflict& p : c.conflicts)
+    warn(fmt::format("conflict{}: layer {} entity {}: {} {:.3f} {} {} the {} ({:.2f} {}²)",
+                     run.empty() ? "" : " (" + run + ")", p.layer, p.handle,
+                     p.overrun.wheels ? "wheels" : "body", p.overrun.depth / k, c.plan.units,
+                     p.kind == "region" ? "inside" : "past",
+                     p.kind == "region" ? "region" : "line", p.overrun.area / (k * k),
+                     c.plan.units));
+}
+
 std::string describe_conflicts(const PlanCheck& c, Units units) {
   if (!c.active) return {};
   const double to_m = metres_per(units);
-  const std::string u(unit_symbol(units));
-  std::string out = c.conflicts.empty()
-                        ? fmt::format("\nplan {}: fits (clearance {:.3f} {})\n", c.plan.file,
-                                      c.clearance / to_m, u)
-                        : fmt::format("\nplan {}: {} conflict{} (clearance {:.3f} {})\n",
-                                      c.plan.file, c.conflicts.size(),
-                                      c.conflicts.size() == 1 ? "" : "s", c.clearance / to_m, u);
+  const double k = c.plan.metres_per_unit;
+  const std::string& u = c.plan.units;
+  std::string out = fmt::format("\nplan {} (clearance {:.3f} {}): {}\n", c.plan.file,
+                                c.clearance / k, u, compose::fit_summary(c));
   for (const PlanConflict& p : c.conflicts)
     out += fmt::format(
-        "  layer {} entity {}: {:.3f} {} past the line at ({:.3f}, {:.3f}), s {:.3f} "
-        "to {:.3f} {}\n",
-        p.layer, p.handle, p.conflict.max_intrusion / to_m, u, p.plan_xy.x() / to_m,
-        p.plan_xy.y() / to_m, p.conflict.s_from / to_m, p.conflict.s_to / to_m, u);
+        "  layer {} entity {}: {} {:.3f} {} {} the {}, {:.2f} {}² over {:.3f} {} of it, deepest "
+        "at ({:.3f}, {:.3f}), s {:.3f} to {:.3f} {}\n",
+        p.layer, p.handle, p.overrun.wheels ? "wheels" : "body", p.overrun.depth / k, u,
+        p.kind == "region" ? "inside" : "past", p.kind == "region" ? "region" : "line",
+        p.overrun.area / (k * k), u, p.overrun.length / k, u, p.plan_xy.x() / k,
+        p.plan_xy.y() / k, p.overrun.s_from / to_m, p.overrun.s_to / to_m,
+        unit_symbol(units));
   return out;
 }
 

@@ -23,7 +23,7 @@ namespace offtrack::cli {
 
 struct PlanArgs {
   std::string plan, plan_units, obstacles, place;
-  double clearance = 0;  ///< in the output units as given
+  std::string clearance;  ///< a length: "0.5m", "18in", or a bare number (plan units with a plan)
   CLI::Option* clearance_option = nullptr;
   bool strict = false;
 };
@@ -48,9 +48,21 @@ PlanCheck check_plan(const PlanArgs& args, const io::TemplatePlan* from_template
                      const geom::Vec2& path_origin, const geom::Trajectory& traj,
                      const geom::SweptPath& swept, Units units);
 
-/// Writes the "conflicts" key (and "clearance"): a list of {layer, handle, s_from, s_to,
-/// max_intrusion, x, y} in `units`, x and y in plan coordinates.
+/// A command-line length: a number with a unit (m, mm, cm, ft, in, us_ft; "0.5m", "18 in"), or a
+/// bare number in `bare_to_m` metres per unit (`bare_unit` names it in messages). Metres.
+double parse_length(const std::string& text, const std::string& option, double bare_to_m,
+                    const std::string& bare_unit);
+
+/// Writes "clearance" (in `units`) and, with a plan, "plan_units", "conflicts": a list of {layer,
+/// handle, chain, kind, by, mountable, depth, max_intrusion (= depth), area, length, x, y,
+/// s_from, s_to} and "clearances": [{layer, handle, kind, min_clearance, x, y}]. Lengths, areas
+/// and coordinates are in the plan's units and coordinates; s_from and s_to (along the lead path)
+/// in `units`.
 void write_conflicts(io::JsonWriter& w, const PlanCheck& check, Units units);
+
+/// One warning (stderr) per conflict, lengths in the plan's units; `run` names a [[run]] ("" for
+/// the main one).
+void warn_conflicts(const PlanCheck& check, const std::string& run);
 
 /// "fits" or "N conflicts" lines for a table; warnings for each conflict.
 std::string describe_conflicts(const PlanCheck& check, Units units);

@@ -140,9 +140,7 @@ int run(const RenderArgs& a) {
 
   report_events(sheet.trajectory, t.units);
   const double to_m = metres_per(t.units);
-  for (const auto& c : sheet.check.conflicts)
-    warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
-                     c.conflict.max_intrusion / to_m, unit_symbol(t.units)));
+  warn_conflicts(sheet.check, "");
   render::RenderOptions ro = sheet.options;
   ro.dpi = a.dpi;
   ro.creator = fmt::format("offtrack {}", OFFTRACK_VERSION);
@@ -168,9 +166,7 @@ int run(const RenderArgs& a) {
   bool failed = !sheet.trajectory.events.empty() || !sheet.check.conflicts.empty();
   for (const compose::RunResult& r : sheet.runs) {
     report_events(r.trajectory, t.units);
-    for (const auto& c : r.check.conflicts)
-      warn(fmt::format("conflict ({}): layer {} entity {}: {:.3f} {} past the line", r.name,
-                       c.layer, c.handle, c.conflict.max_intrusion / to_m, unit_symbol(t.units)));
+    warn_conflicts(r.check, r.name);
     failed = failed || !r.trajectory.events.empty() || !r.check.conflicts.empty();
   }
   return a.strict && failed ? exit_check_failed : exit_ok;

@@ -168,16 +168,7 @@ std::vector<std::string> plan_lines(const SheetInput& in) {
     return out;
   }
   const std::string file = std::filesystem::path(c.plan.file).filename().string();
-  if (c.conflicts.empty()) {
-    out.push_back(fmt::format("Plan {}: fits ({})", file, clearance));
-    return out;
-  }
-  const PlanConflict* worst = &c.conflicts.front();
-  for (const PlanConflict& k : c.conflicts)
-    if (k.conflict.max_intrusion > worst->conflict.max_intrusion) worst = &k;
-  out.push_back(fmt::format("Plan {}: {} conflict{} ({}), greatest {} past {}", file,
-                            c.conflicts.size(), c.conflicts.size() == 1 ? "" : "s", clearance,
-                            format_length(worst->conflict.max_intrusion, in.units), worst->layer));
+  out.push_back(fmt::format("Plan {} ({}): {}", file, clearance, fit_summary(c)));
   return out;
 }
 
@@ -201,7 +192,10 @@ std::vector<LegendEntry> legend_entries(const SheetInput& in) {
   const PlanCheck& c = *in.plan;
   if (c.clearance > 0)
     out.push_back({"clearance_line", "Clearance " + format_length(c.clearance, in.units)});
-  if (!c.conflicts.empty()) out.push_back({"conflict", "Conflict, greatest intrusion"});
+  bool wheels = false, body = false;
+  for (const PlanConflict& k : c.conflicts) (k.overrun.wheels ? wheels : body) = true;
+  if (wheels) out.push_back({"conflict", "Overrun by the wheels, depth past the obstacle"});
+  if (body) out.push_back({"body_overrun", "Overrun by the body only (wheels clear)"});
   if (c.active && !c.show.empty()) {
     std::string layers;
     for (const std::string& l : c.show) layers += (layers.empty() ? "" : ", ") + l;
@@ -365,14 +359,15 @@ void add_sheet_furniture(Scene& scene, const SheetInput& in, const PageSetup& pa
   for (const auto& [role, label] : entries) {
     // Samples 16 mm long: at least one period of every dash pattern of the shipped styles.
     const Vec2 a(x0 + kPad, yl), b(x0 + kPad + 16, yl);
-    if (role == "envelope_fill" || role == "vehicle_outline" || role == "conflict") {
+    if (role == "envelope_fill" || role == "vehicle_outline" || role == "conflict" ||
+        role == "body_overrun") {
       const Ring r = box_ring(a.x(), a.y() - 1.5, 16, 3);
       if (role == "envelope_fill") {
         legend.add(Polygon{{r}}, role);
         legend.add(Polygon{{r}}, "envelope_outline");
-      } else if (role == "conflict") {
-        legend.add(Polygon{{r}}, "conflict_hatch");
-        legend.add(Polyline{r, true}, role);
+      } else if (role == "conflict" || role == "body_overrun") {
+        legend.add(Polygon{{r}}, role == "conflict" ? "conflict_hatch" : "body_overrun_hatch");
+        legend.add(Polyline{r, true}, "conflict");
       } else {
         legend.add(Polyline{r, true}, role);
       }

@@ -226,25 +226,32 @@ void add_plan_results(Scene& scene, const PlanCheck& c, Units units) {
   Layer& l = insert_layer(scene, index_of(scene, "dimensions"), "conflicts");
   std::vector<Item> labels;
   for (const PlanConflict& k : c.conflicts) {
-    const Ring area = conflict_area(c.region, k.conflict.run);
-    if (area.size() >= 3) {
-      Ring moved;
-      for (const Vec2& q : area) moved.push_back(to(q));
-      // The hatch is light and no obstacle to the label placer: the label may sit on it, clear
-      // of the outline.
-      Item hatch{Polygon{{moved}}, "conflict_hatch"};
-      hatch.obstacle = false;
-      l.items.push_back(std::move(hatch));
-      l.add(Polyline{moved, true}, "conflict");
-    }
-    std::vector<Vec2> run;
-    for (const Vec2& q : k.conflict.run) run.push_back(to(q));
-    if (run.size() >= 2) l.add(Polyline{run, false}, "conflict");
-    const Vec2 at = to(k.conflict.where);
-    Text t{at,           format_length(k.conflict.max_intrusion, units),
-           HAlign::left, VAlign::middle,
-           0.0,          std::nullopt,
-           true,         at};
+    // The overrun itself (geom/swept/overrun.hpp): wheels hatched densely one way, a body-only
+    // overhang sparsely the other, so the two read apart in greyscale.
+    std::vector<std::vector<Vec2>> rings;
+    auto moved = [&](const Ring& r) {
+      std::vector<Vec2> out;
+      for (const Vec2& q : r) out.push_back(to(q));
+      return out;
+    };
+    rings.push_back(moved(k.overrun.part.outer));
+    for (const Ring& h : k.overrun.part.holes) rings.push_back(moved(h));
+    // The hatch is light and no obstacle to the label placer: the label may sit on it, clear
+    // of the outline.
+    Item hatch{Polygon{rings}, k.overrun.wheels ? "conflict_hatch" : "body_overrun_hatch"};
+    hatch.obstacle = false;
+    l.items.push_back(std::move(hatch));
+    for (const auto& r : rings) l.add(Polyline{r, true}, "conflict");
+    const Vec2 at = to(k.overrun.deepest);
+    Text t{at,
+           fmt::format("{} {}", k.overrun.wheels ? "wheels" : "body",
+                       format_length(k.overrun.depth, units)),
+           HAlign::left,
+           VAlign::middle,
+           0.0,
+           std::nullopt,
+           true,
+           at};
     labels.push_back(Item{t, "conflict_label"});
   }
   Layer& text = scene.layer(kLabelsLayer);

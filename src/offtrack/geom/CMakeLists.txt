@@ -24,7 +24,9 @@ set(OFFTRACK_GEOM_SOURCES
     swept/convex_overlap.cpp
     swept/envelope.cpp
     swept/metrics.cpp
+    swept/overrun.cpp
     swept/polygon_query.cpp
+    swept/segment_grid.cpp
     swept/swept.cpp
     swept/swept_samples.cpp
     swept/tracks.cpp

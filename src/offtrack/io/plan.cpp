@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -24,11 +25,20 @@ std::optional<double> plan_units(const std::string& name) {
   return std::nullopt;
 }
 
+bool same_layer(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
+  return true;
+}
+
 std::vector<const PlanShape*> Plan::on_layer(const std::string& layer, const Location& where,
                                              const std::string& key) const {
   std::vector<const PlanShape*> out;
   for (const PlanShape& s : shapes)
-    if (s.layer == layer) out.push_back(&s);
+    if (same_layer(s.layer, layer)) out.push_back(&s);
   if (out.empty()) {
     std::string list;
     for (const std::string& l : layers) list += (list.empty() ? "" : ", ") + l;

@@ -44,10 +44,13 @@ struct Plan {
   std::vector<PlanShape> shapes;  ///< in file order
   std::vector<std::string> layers;  ///< every layer holding a shape, sorted
 
-  /// The shapes on `layer`; InputError at `where`/`key` listing the layers that exist otherwise.
+  /// The shapes on `layer` (case-insensitive, as AutoCAD's layer names); InputError at `where`/`key` listing the layers that exist otherwise.
   std::vector<const PlanShape*> on_layer(const std::string& layer, const Location& where,
                                          const std::string& key) const;
 };
+
+/// Whether two layer names are the same ignoring ASCII case (AutoCAD's rule).
+bool same_layer(const std::string& a, const std::string& b);
 
 /// Metres per unit for "m", "mm", "cm", "ft", "in", "us_ft" (US survey foot, 1200/3937 m).
 std::optional<double> plan_units(const std::string& name);

@@ -99,7 +99,8 @@ SheetOptions read_sheet(const Table& t, double to_m) {
 
 // A layer named in `[plan]` must exist: say which do, and the nearest.
 void check_layer(const Plan& plan, const Table::StringItem& item) {
-  if (std::find(plan.layers.begin(), plan.layers.end(), item.value) != plan.layers.end()) return;
+  for (const std::string& l : plan.layers)
+    if (same_layer(l, item.value)) return;  // case-insensitive, as AutoCAD
   std::string list;
   for (const std::string& l : plan.layers) list += (list.empty() ? "" : ", ") + l;
   const std::string near = closest_match(item.value, plan.layers);
@@ -110,7 +111,8 @@ void check_layer(const Plan& plan, const Table::StringItem& item) {
 }
 
 TemplatePlan read_plan_table(const Table& t, double to_m) {
-  t.only({"file", "units", "show", "obstacles", "clearance", "placement", "pass_through"});
+  t.only({"file", "units", "show", "obstacles", "obstacle", "clearance", "placement",
+          "pass_through"});
   TemplatePlan p;
   p.file = existing_file(t, "file");
   p.where = t.location("file");
@@ -124,6 +126,26 @@ TemplatePlan read_plan_table(const Table& t, double to_m) {
       list->push_back(item.value);
     }
   }
+  if (t.has("obstacle"))
+    for (const Table& o : t.array_of_tables("obstacle")) {
+      o.only({"layer", "side", "kind", "mountable"});
+      TemplateObstacle e;
+      const Table::StringItem layer{o.string("layer"), o.location("layer"),
+                                    o.path_of("layer")};
+      check_layer(p.plan, layer);
+      e.layer = layer.value;
+      e.where = layer.where;
+      if (o.has("side")) e.side = o.choice("side", {"auto", "left", "right"});
+      if (o.has("kind")) e.kind = o.choice("kind", {"kerb", "barrier", "line"});
+      e.mountable = o.optional_boolean("mountable").value_or(false);
+      if (e.mountable && e.kind != "kerb")
+        throw o.error("mountable", fmt::format("only a kerb is mountable (this is a {})", e.kind),
+                      "a barrier or a painted line is never driven over by the body");
+      bool listed = false;
+      for (const std::string& l : p.obstacles) listed = listed || same_layer(l, e.layer);
+      if (!listed) p.obstacles.push_back(e.layer);
+      p.obstacle_specs.push_back(std::move(e));
+    }
   if (t.has("clearance"))
     p.clearance = t.number("clearance") == 0 ? 0.0 : t.length("clearance", to_m, kClearance);
   if (t.has("placement")) {

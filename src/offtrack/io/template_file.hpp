@@ -77,11 +77,21 @@ struct SheetOptions {
 
 /// A template's `[plan]` (lengths in metres, angles in radians). Every layer named exists in the
 /// plan (checked when read, at the element that names it).
+/// A `[[plan.obstacle]]`: how one obstacle layer is checked (compose/plan_check.hpp).
+struct TemplateObstacle {
+  std::string layer;
+  std::string side = "auto";  ///< "auto" | "left" | "right"
+  std::string kind = "kerb";  ///< "kerb" | "barrier" | "line"
+  bool mountable = false;
+  Location where;  ///< the entry's `layer` key
+};
+
 struct TemplatePlan {
   std::string file;  ///< resolved path
   Location where;    ///< the `plan.file` key
   Plan plan;
   std::vector<std::string> show, obstacles;
+  std::vector<TemplateObstacle> obstacle_specs;  ///< [[plan.obstacle]]; their layers are obstacles
   double clearance = 0;        ///< metres
   geom::Vec2 place{0.0, 0.0};  ///< metres
   double rotation = 0;         ///< radians CCW

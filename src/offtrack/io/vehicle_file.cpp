@@ -19,8 +19,8 @@ Units read_units(const Table& t) {
 }
 
 geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, double to_m) {
-  t.only({"name", "wheelbase", "hitch", "width", "front_overhang", "length", "track", "axles",
-          "max_steer_deg", "max_articulation_deg"});
+  t.only({"name", "wheelbase", "hitch", "width", "front_overhang", "length", "track", "tyre_width",
+          "axles", "max_steer_deg", "max_articulation_deg"});
   geom::Unit u;
   u.name = t.optional_string("name").value_or(fmt::format("unit {}", index + 1));
   // Every length is converted to metres first and then checked against its physical range
@@ -31,6 +31,14 @@ geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, doubl
   u.front_overhang = t.offset("front_overhang", to_m, limits::max_offset);
   u.length = t.length("length", to_m, limits::dimension);
   u.track = t.length("track", to_m, limits::dimension);
+  if (t.has("tyre_width")) {
+    // One tyre (or a dual set) across the axle, inward from the track's outer face.
+    u.tyre_width = t.length("tyre_width", to_m, limits::dimension);
+    if (*u.tyre_width > u.track / 2)
+      throw t.error("tyre_width", fmt::format("must be at most half the track ({} m; got {} m)",
+                                              u.track / 2, *u.tyre_width),
+                    "the tyre width is one side's tyre (or dual set), measured across the axle");
+  }
   if (auto axles = t.optional_numbers("axles")) {
     for (std::size_t i = 0; i < axles->size(); ++i) {
       const double x = (*axles)[i];

@@ -1,6 +1,8 @@
 // Clearance offset and conflicts. See clearance.hpp.
 #include "offtrack/geom/swept/clearance.hpp"
 
+#include "offtrack/geom/swept/segment_grid.hpp"
+
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
@@ -122,150 +124,13 @@ std::vector<Vec2> flatten(const Obstacle& o, double tol) {
 
 namespace {
 
-double point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
-/// Parameter t in [0, 1] along p->q of its crossing with a->b, or -1.
-double crossing(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
-  const Vec2 r = q - p, s = b - a;
-  const double den = cross(r, s);
-  if (den == 0) return -1;
-  const double t = cross(a - p, s) / den, u = cross(a - p, r) / den;
-  if (t < 0 || t > 1 || u < 0 || u > 1) return -1;
-  return t;
-}
-
-double segment_segment(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
-  if (crossing(p, q, a, b) >= 0) return 0;
-  return std::min({point_segment(p, a, b), point_segment(q, a, b), point_segment(a, p, q),
-                   point_segment(b, p, q)});
-}
-
-/// A uniform grid over the region's boundary edges.
-class RegionBoundaryGrid {
- public:
-  explicit RegionBoundaryGrid(const std::vector<PolygonWithHoles>& region) {
-    auto add_ring = [&](const Ring& r) {
-      for (std::size_t i = 0; i < r.size(); ++i) edges_.push_back({r[i], r[(i + 1) % r.size()]});
-    };
-    for (const auto& p : region) {
-      add_ring(p.outer);
-      for (const Ring& h : p.holes) add_ring(h);
-    }
-    lo_ = Vec2(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
-    hi_ = -lo_;
-    double total = 0;
-    for (const auto& [a, b] : edges_) {
-      lo_ = lo_.cwiseMin(a).cwiseMin(b);
-      hi_ = hi_.cwiseMax(a).cwiseMax(b);
-      total += (b - a).norm();
-    }
-    if (edges_.empty()) return;
-    const Vec2 size = hi_ - lo_;
-    const double m = static_cast<double>(edges_.size());
-    cell_ = std::max({total / m * 2, std::sqrt(size.x() * size.y() / m) * 2, 1e-3});
-    nx_ = static_cast<int>(size.x() / cell_) + 1;
-    ny_ = static_cast<int>(size.y() / cell_) + 1;
-    cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-      const auto& [a, b] = edges_[e];
-      for_cells(a.cwiseMin(b), a.cwiseMax(b),
-                [&](std::size_t c) { cells_[c].push_back(static_cast<int>(e)); });
-    }
-    stamp_.assign(edges_.size(), 0);
-  }
-
-  bool empty() const { return edges_.empty(); }
-  bool overlaps(const Vec2& a, const Vec2& b) const {
-    return !(b.x() < lo_.x() || b.y() < lo_.y() || a.x() > hi_.x() || a.y() > hi_.y());
-  }
-
-  /// Crossing parameters of p->q with the boundary.
-  void crossings(const Vec2& p, const Vec2& q, std::vector<double>& ts) {
-    ++tick_;
-    for_cells(p.cwiseMin(q), p.cwiseMax(q), [&](std::size_t c) {
-      for (int e : cells_[c]) {
-        if (stamp_[static_cast<std::size_t>(e)] == tick_) continue;
-        stamp_[static_cast<std::size_t>(e)] = tick_;
-        const auto& [a, b] = edges_[static_cast<std::size_t>(e)];
-        const double t = crossing(p, q, a, b);
-        if (t >= 0) ts.push_back(t);
-      }
-    });
-  }
-
-  /// Even-odd point in region (the union's rings do not overlap).
-  bool inside(const Vec2& p) const {
-    if (p.x() < lo_.x() || p.x() > hi_.x() || p.y() < lo_.y() || p.y() > hi_.y()) return false;
-    const int row = std::clamp(static_cast<int>((p.y() - lo_.y()) / cell_), 0, ny_ - 1);
-    const int col0 = std::clamp(static_cast<int>((p.x() - lo_.x()) / cell_), 0, nx_ - 1);
-    bool in = false;
-    for (int col = col0; col < nx_; ++col)
-      for (int e : cells_[index(col, row)]) {
-        const auto& [a, b] = edges_[static_cast<std::size_t>(e)];
-        if ((a.y() > p.y()) == (b.y() > p.y())) continue;
-        const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-        if (x <= p.x()) continue;
-        // Count each edge once: in the cell column that holds its crossing.
-        if (std::clamp(static_cast<int>((x - lo_.x()) / cell_), 0, nx_ - 1) != col) continue;
-        in = !in;
-      }
-    return in;
-  }
-
-  /// Distance from p to the boundary (p within the bounding box region).
-  double distance(const Vec2& p) const {
-    const int cx = std::clamp(static_cast<int>((p.x() - lo_.x()) / cell_), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>((p.y() - lo_.y()) / cell_), 0, ny_ - 1);
-    double best = std::numeric_limits<double>::infinity();
-    const int rmax = std::max(nx_, ny_);
-    for (int r = 0; r <= rmax; ++r) {
-      for (int y = cy - r; y <= cy + r; ++y)
-        for (int x = cx - r; x <= cx + r; ++x) {
-          if (std::max(std::abs(x - cx), std::abs(y - cy)) != r) continue;
-          if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
-          for (int e : cells_[index(x, y)]) {
-            const auto& [a, b] = edges_[static_cast<std::size_t>(e)];
-            best = std::min(best, point_segment(p, a, b));
-          }
-        }
-      if (best <= r * cell_) break;
-    }
-    return best;
-  }
-
- private:
-  std::vector<std::pair<Vec2, Vec2>> edges_;
-  Vec2 lo_, hi_;
-  double cell_ = 1;
-  int nx_ = 0, ny_ = 0;
-  std::vector<std::vector<int>> cells_;
-  std::vector<unsigned> stamp_;
-  unsigned tick_ = 0;
-
-  std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) +
-           static_cast<std::size_t>(x);
-  }
-  template <class F>
-  void for_cells(const Vec2& a, const Vec2& b, F&& f) const {
-    const int x0 = std::clamp(static_cast<int>((a.x() - lo_.x()) / cell_), 0, nx_ - 1);
-    const int x1 = std::clamp(static_cast<int>((b.x() - lo_.x()) / cell_), 0, nx_ - 1);
-    const int y0 = std::clamp(static_cast<int>((a.y() - lo_.y()) / cell_), 0, ny_ - 1);
-    const int y1 = std::clamp(static_cast<int>((b.y() - lo_.y()) / cell_), 0, ny_ - 1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) f(index(x, y));
-  }
-};
+using detail::segment_segment;
+using detail::SegmentGrid;
 
 /// Greatest boundary distance along a run. The distance is 1-Lipschitz along the run, so on an
 /// interval of length l with end values d_a, d_b it is at most (d_a + d_b + l) / 2: branch and
 /// bound on that bound until it is within step / 2 of the best value found (Piyavskii's rule).
-void intrusion(const RegionBoundaryGrid& g, Conflict& c, double step) {
+void intrusion(const SegmentGrid& g, Conflict& c, double step) {
   struct Interval {
     Vec2 a, b;
     double da, db, bound;
@@ -311,7 +176,7 @@ std::vector<Conflict> find_conflicts(const std::vector<PolygonWithHoles>& region
                                      const std::vector<Obstacle>& obstacles,
                                      const ConflictOptions& options) {
   std::vector<Conflict> out;
-  RegionBoundaryGrid grid(region);
+  const SegmentGrid grid = SegmentGrid::of_rings(region);
   if (grid.empty()) return out;
   std::vector<double> ts;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {

@@ -52,7 +52,7 @@ endfunction()
 offtrack_add_test_suite(geom
   SOURCES bicycle_chain_test.cpp bicycle_constraints_test.cpp bicycle_pitch_test.cpp
           bicycle_quartic_test.cpp clearance_test.cpp convex_overlap_test.cpp corner_test.cpp
-          curvature_test.cpp plan_path_test.cpp rear_guide_test.cpp
+          curvature_test.cpp overrun_test.cpp plan_path_test.cpp rear_guide_test.cpp
           design_turn_test.cpp euler_savary_test.cpp euler_savary_point_test.cpp events_test.cpp extreme_test.cpp jet_test.cpp metrics_test.cpp
           path_test.cpp steady_test.cpp swept_test.cpp tractrix_test.cpp translation_test.cpp
           unit_bresse_test.cpp work_test.cpp
@@ -66,7 +66,7 @@ offtrack_add_test_suite(validation
   LIBS offtrack::io fmt::fmt)
 offtrack_add_test_suite(cli
   SOURCES analyze_test.cpp bad_input_test.cpp bicycle_test.cpp corner_test.cpp curvature_test.cpp
-          envelope_test.cpp plan_template_test.cpp plan_test.cpp render_test.cpp signals_test.cpp steady_test.cpp
+          envelope_test.cpp overrun_test.cpp plan_template_test.cpp plan_test.cpp render_test.cpp signals_test.cpp steady_test.cpp
           trace_test.cpp
   LIBS offtrack::io offtrack::geom fmt::fmt)
 offtrack_add_test_suite(render

@@ -3,6 +3,7 @@
 set(OFFTRACK_CLI_SOURCES
     analyze.cpp
     bicycle.cpp
+    check.cpp
     checks.cpp
     commands.cpp
     corner.cpp

@@ -71,12 +71,16 @@ geom::Vec2 PlanCheck::to_path(const geom::Vec2& q) const {
 std::string fit_summary(const PlanCheck& c) {
   const double k = c.plan.metres_per_unit;
   const std::string& u = c.plan.units;
+  std::string over;
+  for (const PlanConflict& p : c.overhangs)
+    over += fmt::format("; body overhangs mountable {} by {:.2f} {}", p.layer, p.overrun.depth / k,
+                        u);
   if (c.conflicts.empty()) {
-    if (c.clearances.empty()) return "fits (no obstacle within 10 m)";
+    if (c.clearances.empty()) return "fits (no obstacle within 10 m)" + over;
     const PlanClearance& least = c.clearances.front();
-    return fmt::format("fits, least clearance {:.2f} {} to {} at ({:.3f}, {:.3f})",
+    return fmt::format("fits, least clearance {:.2f} {} to {} at ({:.3f}, {:.3f}){}",
                        least.min_clearance / k, u, least.layer, least.plan_xy.x() / k,
-                       least.plan_xy.y() / k);
+                       least.plan_xy.y() / k, over);
   }
   std::string out = fmt::format("{} conflict{}:", c.conflicts.size(),
                                 c.conflicts.size() == 1 ? "" : "s");
@@ -86,7 +90,7 @@ std::string fit_summary(const PlanCheck& c) {
                        p.overrun.wheels ? "wheels" : "body", p.overrun.depth / k, u,
                        p.kind == "region" ? "over" : "past", p.layer, p.overrun.area / (k * k), u);
   }
-  return out;
+  return out + over;
 }
 
 double worst_depth(const PlanCheck& c) {
@@ -217,8 +221,9 @@ PlanCheck check_plan(const PlanRequest& r, const geom::Vec2& path_origin,
     pc.kind = b.kind;
     pc.mountable = b.line.mountable;
     pc.plan_xy = c.to_plan(k.deepest);
+    const bool allowed = k.allowed;
     pc.overrun = std::move(k);
-    c.conflicts.push_back(std::move(pc));
+    (allowed ? c.overhangs : c.conflicts).push_back(std::move(pc));
   }
   for (const geom::ObstacleClearance& k :
        geom::least_clearance(swept.envelope, c.tyres, lines)) {

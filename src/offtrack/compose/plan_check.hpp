@@ -78,6 +78,7 @@ struct PlanCheck {
   double arc_tolerance = 0.001;
   std::vector<geom::PolygonWithHoles> region;  ///< envelope + clearance, path frame
   std::vector<PlanConflict> conflicts;
+  std::vector<PlanConflict> overhangs;        ///< body overhangs over mountable kerbs (allowed)
   std::vector<PlanClearance> clearances;      ///< by obstacle, least first
   std::vector<geom::PolygonWithHoles> tyres;  ///< the tyre paths, path frame (no clearance)
   double tyre_width_default = geom::kDefaultTyreWidth;

@@ -194,6 +194,7 @@ std::vector<LegendEntry> legend_entries(const SheetInput& in) {
     out.push_back({"clearance_line", "Clearance " + format_length(c.clearance, in.units)});
   bool wheels = false, body = false;
   for (const PlanConflict& k : c.conflicts) (k.overrun.wheels ? wheels : body) = true;
+  if (!c.overhangs.empty()) body = true;
   if (wheels) out.push_back({"conflict", "Overrun by the wheels, depth past the obstacle"});
   if (body) out.push_back({"body_overrun", "Overrun by the body only (wheels clear)"});
   if (c.active && !c.show.empty()) {

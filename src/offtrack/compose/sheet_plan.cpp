@@ -222,10 +222,14 @@ void add_plan_results(Scene& scene, const PlanCheck& c, Units units) {
       }
     }
   }
-  if (c.conflicts.empty()) return;
+  if (c.conflicts.empty() && c.overhangs.empty()) return;
   Layer& l = insert_layer(scene, index_of(scene, "dimensions"), "conflicts");
   std::vector<Item> labels;
-  for (const PlanConflict& k : c.conflicts) {
+  std::vector<const PlanConflict*> all;
+  for (const PlanConflict& k : c.conflicts) all.push_back(&k);
+  for (const PlanConflict& k : c.overhangs) all.push_back(&k);
+  for (const PlanConflict* kp : all) {
+    const PlanConflict& k = *kp;
     // The overrun itself (geom/swept/overrun.hpp): wheels hatched densely one way, a body-only
     // overhang sparsely the other, so the two read apart in greyscale.
     std::vector<std::vector<Vec2>> rings;
@@ -244,8 +248,9 @@ void add_plan_results(Scene& scene, const PlanCheck& c, Units units) {
     for (const auto& r : rings) l.add(Polyline{r, true}, "conflict");
     const Vec2 at = to(k.overrun.deepest);
     Text t{at,
-           fmt::format("{} {}", k.overrun.wheels ? "wheels" : "body",
-                       format_length(k.overrun.depth, units)),
+           fmt::format("{} {}{}", k.overrun.wheels ? "wheels" : "body",
+                       format_length(k.overrun.depth, units),
+                       k.overrun.allowed ? " (mountable)" : ""),
            HAlign::left,
            VAlign::middle,
            0.0,

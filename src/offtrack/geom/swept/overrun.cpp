@@ -219,7 +219,12 @@ std::vector<Part> parts_in(const std::vector<PolygonWithHoles>& base, const Obst
   std::vector<Part> out;
   const Box b = box_of(base);
   if (b.empty()) return out;
-  const double reach = b.diagonal() + 1.0;
+  // Every point of the box is within (farthest corner's distance + half the diagonal) of the
+  // line (the distance is 1-Lipschitz): a band that wide covers the box's part beyond the line.
+  double corner = 0;
+  for (const Vec2& q : {b.lo, b.hi, Vec2(b.lo.x(), b.hi.y()), Vec2(b.hi.x(), b.lo.y())})
+    corner = std::max(corner, line.distance(q));
+  const double reach = corner + b.diagonal() / 2 + 1.0;
   // Only the pieces that can reach the base's box matter.
   if (!o.closed) {
     bool any = false;
@@ -409,6 +414,21 @@ std::vector<Overrun> find_overruns(const std::vector<PolygonWithHoles>& region,
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const ObstacleLine& o = obstacles[k];
     const SegmentGrid line = line_grid(o);
+    if (o.mountable)  // the body overhang passes: drawn, not a conflict, where no tyre enters
+      for (Part& p : parts_in(region, o, line, opt)) {
+        double wheel_area = 0;
+        for (const auto& q : intersect({p.part}, tyres)) wheel_area += area(q);
+        if (wheel_area > opt.touch_area) continue;
+        Overrun r;
+        r.obstacle = k;
+        r.depth = p.depth;
+        r.area = p.area;
+        r.deepest = p.deepest;
+        r.length = covered_length(line, SegmentGrid::of_rings({p.part}), box_of({p.part}));
+        r.allowed = true;
+        r.part = std::move(p.part);
+        out.push_back(std::move(r));
+      }
     for (Part& p : parts_in(o.mountable ? tyres : region, o, line, opt)) {
       Overrun r;
       r.obstacle = k;

@@ -10,15 +10,18 @@
 // forbidden region of an open line is the one-sided band of width `reach` beyond it: the union of
 // the rectangle [a, b, b + reach n, a + reach n] of every piece ab (n the unit normal towards the
 // forbidden side) and of the wedge between the normals at every vertex where the line turns away
-// from that side (chords of the wedge's arc lie inside it; their sagitta, < reach / 1000, is
-// beyond the region's extent). The band has butt ends: going round the end of a kerb is allowed.
+// from that side (chords of 0.05 rad: sagitta < 3.2e-4 reach). find_overruns() takes reach =
+// the farthest corner of the region's box from the line + half its diagonal + 1 m, so every
+// region point is within reach - 1 m of the line and inside the band where it is beyond the line
+// (for reach < 3 km). The band has butt ends: going round the end of a kerb is allowed.
 // LIMITATION: a line that bends back on itself within `reach` towards its forbidden side (a U
 // whose inside is forbidden) lets the band of one arm reach past the other; draw such obstacles
 // as closed polygons.
 //
 // Overrun. Each connected part P of (region ∩ forbidden region) with area > touch_area is one
 // overrun (region: the envelope grown by the clearance, clearance.hpp; a mountable kerb uses the
-// tyre paths grown by the clearance instead, so a body overhang passes and wheels conflict):
+// tyre paths grown by the clearance instead, so wheels conflict, and each part of the region that
+// no tyre enters is reported as `allowed`, a body overhang that passes):
 //   depth   = max over P of the distance to the obstacle line (open) or to the polygon's boundary
 //             (closed); branch and bound over squares (the distance is 1-Lipschitz: a square of
 //             half-diagonal r about c is bounded by d(c) + r), to within depth_tolerance;
@@ -79,6 +82,7 @@ struct Overrun {
   Vec2 deepest{0.0, 0.0};
   double s_from = 0, s_to = 0;  ///< lead-path arc lengths where a body comes near (locate())
   bool wheels = false;          ///< the tyre paths enter this part
+  bool allowed = false;  ///< a body overhang over a mountable kerb (no tyre enters): not a conflict
 };
 
 struct ObstacleClearance {

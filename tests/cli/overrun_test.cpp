@@ -1,0 +1,101 @@
+// Overrun and clearance, measured as a reviewer measures them (geom/swept/overrun.hpp), end to
+// end against shapely on the tool's own envelope (tests/data/overrun/check_overrun.py): SU-30 on
+// a 90 deg right turn of R 15 m with a kerb crossing the band's inner side, a kerb line the band
+// covers whole, an outer kerb only the front overhang reaches (body, not wheels), an island
+// covered whole and one in part (make_scenarios.py); and on a straight, a kerb the clearance
+// line touches exactly and one it clears. Depth within 2 mm (islands: + the oracle's 2.9 mm
+// grid), area within perimeter x 2 mm, wheels vs body the same, least clearance within 2 mm.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "run.hpp"
+
+using namespace offtrack::test;
+
+namespace {
+
+std::string shapely_python() {
+  for (const char* py : {"python3", "/usr/bin/python3"}) {
+    const std::string cmd = std::string(py) + " -c 'import shapely, numpy' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return py;
+  }
+  return "";
+}
+
+/// Runs analyze --json and envelope on one scenario and the shapely check; returns the JSON.
+std::string check(const std::string& path, const std::string& plan, const std::string& layers,
+                  const std::string& clearance) {
+  TempDir tmp;
+  const std::string py = shapely_python();
+  INFO("the overrun tests need python3-shapely and python3-numpy");
+  REQUIRE(!py.empty());
+  const std::vector<std::string> common = {
+      "--vehicle",   source_file("templates/vehicles/su-30.toml"),
+      "--path",      source_file("tests/data/overrun/" + path),
+      "--plan",      source_file("tests/data/overrun/" + plan),
+      "--obstacles", layers,
+      "--clearance", clearance + "m"};
+  std::vector<std::string> a = {"analyze", "--json", "-o", tmp.path("a.json")};
+  std::vector<std::string> e = {"envelope", "-o", tmp.path("e.geojson")};
+  for (const auto& x : common) a.push_back(x), e.push_back(x);
+  const RunResult ra = run(tmp, a);
+  INFO(ra.err);
+  REQUIRE(ra.code == 0);
+  REQUIRE(run(tmp, e).code == 0);
+  const std::string cmd =
+      py + " " + shell_quote(source_file("tests/data/overrun/check_overrun.py")) + " " +
+      shell_quote(tmp.path("e.geojson")) + " " + shell_quote(tmp.path("a.json")) + " " +
+      shell_quote(source_file("tests/data/overrun/" + plan)) + " " + clearance +
+      " 0.30 0.002 > " + shell_quote(tmp.path("check.txt")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(slurp(tmp.path("check.txt")));
+  CHECK(status == 0);
+  return slurp(tmp.path("a.json"));
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("cli.overrun.turn_kerbs_and_islands_match_shapely", "[cli]") {
+  const std::string json = check("turn-right.toml", "turn.geojson", "kerb,OUTER,Island", "0.5");
+  // Both classes occur, so the wheels-vs-body comparison can fail either way.
+  CHECK(count(json, "\"by\": \"wheels\"") >= 3);
+  CHECK(count(json, "\"by\": \"body\"") == 1);
+  CHECK(count(json, "\"kind\": \"region\"") >= 2);  // both islands
+}
+
+TEST_CASE("cli.overrun.touch_and_clear_on_a_straight", "[cli]") {
+  const std::string json = check("straight.toml", "straight.geojson", "KERB", "0.5");
+  CHECK(json.find("\"conflicts\": []") != std::string::npos);
+  CHECK(count(json, "\"min_clearance\"") == 2);
+}
+
+TEST_CASE("cli.overrun.check_line_and_exit_code", "[cli]") {
+  TempDir tmp;
+  const std::vector<std::string> base = {
+      "analyze", "--vehicle", source_file("templates/vehicles/su-30.toml"), "--plan-units", "m"};
+  std::vector<std::string> fits = base, conflicts = base;
+  for (const auto& x :
+       {"--path", "tests/data/overrun/straight.toml", "--plan", "tests/data/overrun/straight.geojson"})
+    fits.push_back(std::string(x).find("tests/") == 0 ? source_file(x) : x);
+  for (const auto& x : {"--obstacles", "KERB", "--clearance", "0.5", "--strict"}) fits.push_back(x);
+  const RunResult ok = run(tmp, fits);
+  INFO(ok.out << ok.err);
+  CHECK(ok.code == 0);
+  CHECK(ok.out.find("fits, least clearance 0.50 m to KERB") != std::string::npos);
+  for (const auto& x :
+       {"--path", "tests/data/overrun/turn-right.toml", "--plan", "tests/data/overrun/turn.geojson"})
+    conflicts.push_back(std::string(x).find("tests/") == 0 ? source_file(x) : x);
+  for (const auto& x : {"--obstacles", "OUTER", "--clearance", "500mm", "--strict"})
+    conflicts.push_back(x);
+  const RunResult bad = run(tmp, conflicts);
+  INFO(bad.out << bad.err);
+  CHECK(bad.code == 1);
+  CHECK(bad.out.find("1 conflict: body") != std::string::npos);
+}

@@ -70,7 +70,10 @@ int run(const CheckArgs& a) {
     const std::string name = std::filesystem::path(a.files[i]).filename().string();
     auto add = [&](const std::string& run, const std::string& vehicle,
                    const compose::PlanCheck& c, bool events) {
-      Line l{name, run, vehicle};
+      Line l;
+      l.file = name;
+      l.run = run;
+      l.vehicle = vehicle;
       l.has_plan = c.active;
       l.events = events;
       l.check = &c;

@@ -139,7 +139,6 @@ int run(const RenderArgs& a) {
   const compose::Sheet sheet = compose::build_sheet(t, style, choices);
 
   report_events(sheet.trajectory, t.units);
-  const double to_m = metres_per(t.units);
   warn_conflicts(sheet.check, "");
   render::RenderOptions ro = sheet.options;
   ro.dpi = a.dpi;

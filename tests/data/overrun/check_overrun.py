@@ -116,9 +116,10 @@ def main(env_file, analyze_file, plan_file, clearance, tyre_width, tol):
             good = (abs(d - c["depth"]) <= tol + extra and c["depth"] >= d - tol and
                     abs(a - c["area"]) <= part.length * tol + 1e-4 and by == c["by"] and
                     c["max_intrusion"] == c["depth"])
-            print(f"{layer} {handle}: depth shapely {d:.4f} offtrack {c['depth']:.4f}; area "
-                  f"shapely {a:.4f} offtrack {c['area']:.4f}; by shapely {by} offtrack "
-                  f"{c['by']}: {'ok' if good else 'MISMATCH'}")
+            print(f"{layer} {handle}: depth shapely {d:.5f} offtrack {c['depth']:.5f} "
+                  f"(diff {c['depth'] - d:+.1e}); area shapely {a:.5f} offtrack {c['area']:.5f} "
+                  f"(diff {c['area'] - a:+.1e}); by shapely {by} offtrack {c['by']}: "
+                  f"{'ok' if good else 'MISMATCH'}")
             ok = ok and good
         # Least clearance of the envelope itself (no clearance buffer).
         own = parts_of(envelope)
@@ -130,8 +131,10 @@ def main(env_file, analyze_file, plan_file, clearance, tyre_width, tol):
         else:
             good = c is not None and abs(c["min_clearance"] - want) <= tol + (
                 extra if own else 0.0)
-        print(f"{layer} {handle}: least clearance shapely {want:.4f} offtrack "
-              f"{c and round(c['min_clearance'], 4)}: {'ok' if good else 'MISMATCH'}")
+        print(f"{layer} {handle}: least clearance shapely {want:.5f} offtrack "
+              f"{c and round(c['min_clearance'], 5)} "
+              f"(diff {c['min_clearance'] - want if c else float('nan'):+.1e}): "
+              f"{'ok' if good else 'MISMATCH'}")
         ok = ok and good
     if n_want != len(report["conflicts"]):
         print(f"conflicts: shapely {n_want}, offtrack {len(report['conflicts'])}: MISMATCH")

@@ -195,8 +195,8 @@ std::vector<LegendEntry> legend_entries(const SheetInput& in) {
   bool wheels = false, body = false;
   for (const PlanConflict& k : c.conflicts) (k.overrun.wheels ? wheels : body) = true;
   if (!c.overhangs.empty()) body = true;
-  if (wheels) out.push_back({"conflict", "Overrun by the wheels, depth past the obstacle"});
-  if (body) out.push_back({"body_overrun", "Overrun by the body only (wheels clear)"});
+  if (wheels) out.push_back({"conflict", "Overrun: wheels (depth)"});
+  if (body) out.push_back({"body_overrun", "Overrun: body only (depth)"});
   if (c.active && !c.show.empty()) {
     std::string layers;
     for (const std::string& l : c.show) layers += (layers.empty() ? "" : ", ") + l;

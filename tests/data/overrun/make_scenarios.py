@@ -11,6 +11,8 @@ C (0 deg east, the arc runs from 90 deg down to 0 deg):
            wheel, within reach of the front overhang;
   ISLAND   a 1.2 m x 3 m rectangle, radially 13.3-14.5 m at 20 deg: covered whole;
   ISLAND   a 1.2 m x 3 m rectangle, radially 11.4-12.6 m at 75 deg: covered in part.
+corner.geojson (templates/plan/, the gallery sheet su-30-corner.toml): KERB the crossing kerb
+above, APRON the outer line above (mountable there), ISLAND the island covered in part.
 straight.geojson, for straight.toml (30 m east from (0, 0)), for SU-30 (half width 1.2192 m):
   KERB     y = 1.7192 m, x 5..20: touched exactly by the envelope grown by 0.5 m;
   KERB     y = -4 m, x 5..20: cleared by 2.7808 m.
@@ -65,4 +67,9 @@ write("turn.geojson", [
 write("straight.geojson", [
     feature("KERB", "LineString", [[5.0, 1.7192], [20.0, 1.7192]]),
     feature("KERB", "LineString", [[5.0, -4.0], [20.0, -4.0]]),
+])
+write("../../../templates/plan/corner.geojson", [
+    feature("KERB", "LineString", across(45, 13.0, 5.0)),
+    feature("APRON", "LineString", across(30, 16.95, 2.0)),
+    feature("ISLAND", "Polygon", box(75, 11.4, 12.6, 1.5)),
 ])

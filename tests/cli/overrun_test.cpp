@@ -46,8 +46,8 @@ std::string check(const std::string& path, const std::string& plan, const std::s
   const std::string cmd =
       py + " " + shell_quote(source_file("tests/data/overrun/check_overrun.py")) + " " +
       shell_quote(tmp.path("e.geojson")) + " " + shell_quote(tmp.path("a.json")) + " " +
-      shell_quote(source_file("tests/data/overrun/" + plan)) + " " + clearance +
-      " 0.30 0.002 > " + shell_quote(tmp.path("check.txt")) + " 2>&1";
+      shell_quote(source_file("tests/data/overrun/" + plan)) + " " + clearance + " 0.30 0.002 > " +
+      shell_quote(tmp.path("check.txt")) + " 2>&1";
   const int status = std::system(cmd.c_str());
   INFO(slurp(tmp.path("check.txt")));
   CHECK(status == 0);
@@ -81,16 +81,16 @@ TEST_CASE("cli.overrun.check_line_and_exit_code", "[cli]") {
   const std::vector<std::string> base = {
       "analyze", "--vehicle", source_file("templates/vehicles/su-30.toml"), "--plan-units", "m"};
   std::vector<std::string> fits = base, conflicts = base;
-  for (const auto& x :
-       {"--path", "tests/data/overrun/straight.toml", "--plan", "tests/data/overrun/straight.geojson"})
+  for (const auto& x : {"--path", "tests/data/overrun/straight.toml", "--plan",
+                        "tests/data/overrun/straight.geojson"})
     fits.push_back(std::string(x).find("tests/") == 0 ? source_file(x) : x);
   for (const auto& x : {"--obstacles", "KERB", "--clearance", "0.5", "--strict"}) fits.push_back(x);
   const RunResult ok = run(tmp, fits);
   INFO(ok.out << ok.err);
   CHECK(ok.code == 0);
   CHECK(ok.out.find("fits, least clearance 0.50 m to KERB") != std::string::npos);
-  for (const auto& x :
-       {"--path", "tests/data/overrun/turn-right.toml", "--plan", "tests/data/overrun/turn.geojson"})
+  for (const auto& x : {"--path", "tests/data/overrun/turn-right.toml", "--plan",
+                        "tests/data/overrun/turn.geojson"})
     conflicts.push_back(std::string(x).find("tests/") == 0 ? source_file(x) : x);
   for (const auto& x : {"--obstacles", "OUTER", "--clearance", "500mm", "--strict"})
     conflicts.push_back(x);
@@ -98,4 +98,29 @@ TEST_CASE("cli.overrun.check_line_and_exit_code", "[cli]") {
   INFO(bad.out << bad.err);
   CHECK(bad.code == 1);
   CHECK(bad.out.find("1 conflict: body") != std::string::npos);
+}
+
+TEST_CASE("cli.overrun.check_command", "[cli]") {
+  TempDir tmp;
+  const std::string fits = source_file("tests/data/overrun/fits.toml");
+  const std::string bad = source_file("tests/data/overrun/conflicts.toml");
+  const RunResult ok = run(tmp, {"check", fits});
+  INFO(ok.out << ok.err);
+  CHECK(ok.code == 0);
+  CHECK(ok.out.find("fits.toml: SU-30") != std::string::npos);
+  CHECK(ok.out.find("fits, least clearance") != std::string::npos);
+  CHECK(ok.out.find("body overhangs mountable OUTER by 0.15 m") != std::string::npos);
+  const RunResult both = run(tmp, {"check", fits, bad});
+  INFO(both.out << both.err);
+  CHECK(both.code == 1);
+  CHECK(both.out.find("conflicts.toml: SU-30: single-unit truck (AASHTO design vehicle): 4 "
+                      "conflicts: wheels 2.04 m past KERB") != std::string::npos);
+  const RunResult json = run(tmp, {"check", "--json", fits, bad});
+  CHECK(json.code == 1);
+  CHECK(json.out.find("\"fits\": false") != std::string::npos);
+  CHECK(json.out.find("\"overhangs\": [") != std::string::npos);
+  // A template without a plan: nothing to check (exit 0), unless --strict.
+  const std::string p = source_file("templates/aashto/p.toml");
+  CHECK(run(tmp, {"check", p}).code == 0);
+  CHECK(run(tmp, {"check", "--strict", p}).code == 1);
 }

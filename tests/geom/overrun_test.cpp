@@ -96,9 +96,9 @@ TEST_CASE("geom.overrun.wedge_beyond_a_convex_corner", "[geom]") {
 
 TEST_CASE("geom.overrun.least_clearance", "[geom]") {
   const auto swept = rect(0, 0, 10, 10);
-  const auto c = geom::least_clearance(
-      swept, {}, {open_line({{-5, -3}, {15, -3}}, -1), island(12, 4, 13, 5),
-                  open_line({{-5, 25}, {15, 25}}, 1), island(9, 9, 11, 11)});
+  const auto c = geom::least_clearance(swept, {},
+                                       {open_line({{-5, -3}, {15, -3}}, -1), island(12, 4, 13, 5),
+                                        open_line({{-5, 25}, {15, 25}}, 1), island(9, 9, 11, 11)});
   REQUIRE(c.size() == 3);  // the line 15 m away is beyond 10 m
   CHECK(c[0].min_clearance == Approx(3.0).margin(1e-3));
   CHECK(c[1].min_clearance == Approx(2.0).margin(1e-3));

@@ -53,8 +53,8 @@ int run(const CheckArgs& a) {
     templates.push_back(io::read_template(file));
     const io::TemplateFile& t = templates.back();
     warn_input(t.vehicle.warnings);
-    const render::Style style = compose::read_style(
-        compose::sheet_style_path(t, std::nullopt, data_path("styles")));
+    const render::Style style =
+        compose::read_style(compose::sheet_style_path(t, std::nullopt, data_path("styles")));
     compose::SheetChoices choices;
     choices.fit = true;  // the sheet's scale does not matter here
     choices.version = OFFTRACK_VERSION;
@@ -68,8 +68,8 @@ int run(const CheckArgs& a) {
   for (std::size_t i = 0; i < sheets.size(); ++i) {
     const compose::Sheet& s = sheets[i];
     const std::string name = std::filesystem::path(a.files[i]).filename().string();
-    auto add = [&](const std::string& run, const std::string& vehicle,
-                   const compose::PlanCheck& c, bool events) {
+    auto add = [&](const std::string& run, const std::string& vehicle, const compose::PlanCheck& c,
+                   bool events) {
       Line l;
       l.file = name;
       l.run = run;

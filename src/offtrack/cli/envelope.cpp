@@ -158,23 +158,22 @@ int run(const EnvelopeOptions& o) {
                                                 {"clearance", check.clearance / gm},
                                                 {"error", check.arc_tolerance / gm}});
   if (check.active)
-    g.polygons(to_plan.polygons(check.tyres),
-               {{"kind", std::string("tyre_paths")},
-                {"tyre_width_default",
-                 check.tyre_width_defaulted ? check.tyre_width_default / gm : 0.0}});
+    g.polygons(
+        to_plan.polygons(check.tyres),
+        {{"kind", std::string("tyre_paths")},
+         {"tyre_width_default", check.tyre_width_defaulted ? check.tyre_width_default / gm : 0.0}});
   for (const auto& c : check.conflicts)
-    g.polygons(to_plan.polygons({c.overrun.part}), {{"kind", std::string("overrun")},
-                                                    {"layer", c.layer},
-                                                    {"handle", c.handle},
-                                                    {"by", std::string(c.overrun.wheels
-                                                                           ? "wheels"
-                                                                           : "body")},
-                                                    {"depth", c.overrun.depth / gm},
-                                                    {"max_intrusion", c.overrun.depth / gm},
-                                                    {"area", c.overrun.area / (gm * gm)},
-                                                    {"length", c.overrun.length / gm},
-                                                    {"s_from", c.overrun.s_from / to_m},
-                                                    {"s_to", c.overrun.s_to / to_m}});
+    g.polygons(to_plan.polygons({c.overrun.part}),
+               {{"kind", std::string("overrun")},
+                {"layer", c.layer},
+                {"handle", c.handle},
+                {"by", std::string(c.overrun.wheels ? "wheels" : "body")},
+                {"depth", c.overrun.depth / gm},
+                {"max_intrusion", c.overrun.depth / gm},
+                {"area", c.overrun.area / (gm * gm)},
+                {"length", c.overrun.length / gm},
+                {"s_from", c.overrun.s_from / to_m},
+                {"s_to", c.overrun.s_to / to_m}});
   g.finish();
   out.commit();
   return o.plan.strict && !check.conflicts.empty() ? exit_check_failed : exit_ok;

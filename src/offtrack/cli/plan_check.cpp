@@ -58,9 +58,9 @@ double parse_length(const std::string& text, const std::string& option, double b
   if (unit.empty()) return v * bare_to_m;
   const std::optional<double> k = io::plan_units(unit);
   if (!k)
-    throw InputError({}, option, fmt::format("unknown length unit '{}' in '{}'", unit, text),
-                     fmt::format("use m, mm, cm, ft, in or us_ft, or a bare number ({})",
-                                 bare_unit));
+    throw InputError(
+        {}, option, fmt::format("unknown length unit '{}' in '{}'", unit, text),
+        fmt::format("use m, mm, cm, ft, in or us_ft, or a bare number ({})", bare_unit));
   return v * *k;
 }
 
@@ -144,9 +144,7 @@ void write_conflicts(io::JsonWriter& w, const PlanCheck& c, Units units) {
   w.value(c.plan.units);
   w.key("tyre_width_default");
   w.value(c.tyre_width_defaulted ? c.tyre_width_default / k : 0.0);
-  w.key("conflicts");
-  w.begin_array();
-  for (const PlanConflict& p : c.conflicts) {
+  auto write = [&](const PlanConflict& p) {
     w.begin_object(true);
     w.key("layer");
     w.value(p.layer);
@@ -179,7 +177,15 @@ void write_conflicts(io::JsonWriter& w, const PlanCheck& c, Units units) {
     w.key("s_to");
     w.value(p.overrun.s_to / to_m);
     w.end_object();
-  }
+  };
+  w.key("conflicts");
+  w.begin_array();
+  for (const PlanConflict& p : c.conflicts) write(p);
+  w.end_array();
+  // Body overhangs over mountable kerbs: allowed, listed for the reviewer.
+  w.key("overhangs");
+  w.begin_array();
+  for (const PlanConflict& p : c.overhangs) write(p);
   w.end_array();
   w.key("clearances");
   w.begin_array();
@@ -208,9 +214,8 @@ void warn_conflicts(const PlanCheck& c, const std::string& run) {
     warn(fmt::format("conflict{}: layer {} entity {}: {} {:.3f} {} {} the {} ({:.2f} {}²)",
                      run.empty() ? "" : " (" + run + ")", p.layer, p.handle,
                      p.overrun.wheels ? "wheels" : "body", p.overrun.depth / k, c.plan.units,
-                     p.kind == "region" ? "inside" : "past",
-                     p.kind == "region" ? "region" : "line", p.overrun.area / (k * k),
-                     c.plan.units));
+                     p.kind == "region" ? "inside" : "past", p.kind == "region" ? "region" : "line",
+                     p.overrun.area / (k * k), c.plan.units));
 }
 
 std::string describe_conflicts(const PlanCheck& c, Units units) {
@@ -226,9 +231,8 @@ std::string describe_conflicts(const PlanCheck& c, Units units) {
         "at ({:.3f}, {:.3f}), s {:.3f} to {:.3f} {}\n",
         p.layer, p.handle, p.overrun.wheels ? "wheels" : "body", p.overrun.depth / k, u,
         p.kind == "region" ? "inside" : "past", p.kind == "region" ? "region" : "line",
-        p.overrun.area / (k * k), u, p.overrun.length / k, u, p.plan_xy.x() / k,
-        p.plan_xy.y() / k, p.overrun.s_from / to_m, p.overrun.s_to / to_m,
-        unit_symbol(units));
+        p.overrun.area / (k * k), u, p.overrun.length / k, u, p.plan_xy.x() / k, p.plan_xy.y() / k,
+        p.overrun.s_from / to_m, p.overrun.s_to / to_m, unit_symbol(units));
   return out;
 }
 

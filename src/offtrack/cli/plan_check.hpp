@@ -55,9 +55,9 @@ double parse_length(const std::string& text, const std::string& option, double b
 
 /// Writes "clearance" (in `units`) and, with a plan, "plan_units", "conflicts": a list of {layer,
 /// handle, chain, kind, by, mountable, depth, max_intrusion (= depth), area, length, x, y,
-/// s_from, s_to} and "clearances": [{layer, handle, kind, min_clearance, x, y}]. Lengths, areas
-/// and coordinates are in the plan's units and coordinates; s_from and s_to (along the lead path)
-/// in `units`.
+/// s_from, s_to}, "overhangs" (the same, for body overhangs over mountable kerbs) and "clearances":
+/// [{layer, handle, kind, min_clearance, x, y}]. Lengths, areas and coordinates are in the plan's
+/// units and coordinates; s_from and s_to (along the lead path) in `units`.
 void write_conflicts(io::JsonWriter& w, const PlanCheck& check, Units units);
 
 /// One warning (stderr) per conflict, lengths in the plan's units; `run` names a [[run]] ("" for

@@ -73,8 +73,8 @@ std::string fit_summary(const PlanCheck& c) {
   const std::string& u = c.plan.units;
   std::string over;
   for (const PlanConflict& p : c.overhangs)
-    over += fmt::format("; body overhangs mountable {} by {:.2f} {}", p.layer, p.overrun.depth / k,
-                        u);
+    over +=
+        fmt::format("; body overhangs mountable {} by {:.2f} {}", p.layer, p.overrun.depth / k, u);
   if (c.conflicts.empty()) {
     if (c.clearances.empty()) return "fits (no obstacle within 10 m)" + over;
     const PlanClearance& least = c.clearances.front();
@@ -82,8 +82,8 @@ std::string fit_summary(const PlanCheck& c) {
                        least.min_clearance / k, u, least.layer, least.plan_xy.x() / k,
                        least.plan_xy.y() / k, over);
   }
-  std::string out = fmt::format("{} conflict{}:", c.conflicts.size(),
-                                c.conflicts.size() == 1 ? "" : "s");
+  std::string out =
+      fmt::format("{} conflict{}:", c.conflicts.size(), c.conflicts.size() == 1 ? "" : "s");
   for (std::size_t i = 0; i < c.conflicts.size(); ++i) {
     const PlanConflict& p = c.conflicts[i];
     out += fmt::format("{} {} {:.2f} {} {} {} ({:.1f} {}²)", i ? "," : "",
@@ -225,11 +225,10 @@ PlanCheck check_plan(const PlanRequest& r, const geom::Vec2& path_origin,
     pc.overrun = std::move(k);
     (allowed ? c.overhangs : c.conflicts).push_back(std::move(pc));
   }
-  for (const geom::ObstacleClearance& k :
-       geom::least_clearance(swept.envelope, c.tyres, lines)) {
+  for (const geom::ObstacleClearance& k : geom::least_clearance(swept.envelope, c.tyres, lines)) {
     const Built& b = built[k.obstacle];
-    c.clearances.push_back({b.layer, nearest_member(b, k.where)->handle, b.kind, k.min_clearance,
-                            c.to_plan(k.where)});
+    c.clearances.push_back(
+        {b.layer, nearest_member(b, k.where)->handle, b.kind, k.min_clearance, c.to_plan(k.where)});
   }
   std::stable_sort(c.clearances.begin(), c.clearances.end(),
                    [](const PlanClearance& a, const PlanClearance& b) {

@@ -26,11 +26,11 @@ namespace offtrack::compose {
 
 /// How one obstacle layer is checked (a template's [[plan.obstacle]]; the default otherwise).
 struct ObstacleSpec {
-  std::string layer;            ///< matched case-insensitively, as CAD does
-  std::string side = "auto";    ///< open lines: "auto" (away from the lead path), "left", "right"
-  std::string kind = "kerb";    ///< "kerb" | "barrier" | "line": named in reports
-  bool mountable = false;       ///< a body overhang may pass; wheels still conflict
-  Location where;               ///< the entry, for messages
+  std::string layer;          ///< matched case-insensitively, as CAD does
+  std::string side = "auto";  ///< open lines: "auto" (away from the lead path), "left", "right"
+  std::string kind = "kerb";  ///< "kerb" | "barrier" | "line": named in reports
+  bool mountable = false;     ///< a body overhang may pass; wheels still conflict
+  Location where;             ///< the entry, for messages
 };
 
 struct PlanRequest {
@@ -40,10 +40,10 @@ struct PlanRequest {
   Location obstacles_where;            ///< where the obstacle layers were named
   std::string obstacles_key = "--obstacles";
   std::vector<ObstacleSpec> specs;  ///< per-layer overrides (others: the defaults)
-  double clearance = 0;        ///< metres, >= 0
-  geom::Vec2 place{0.0, 0.0};  ///< metres
-  double rotation = 0;         ///< radians CCW
-  bool pass_through = false;   ///< DXF: copy the plan's own layers
+  double clearance = 0;             ///< metres, >= 0
+  geom::Vec2 place{0.0, 0.0};       ///< metres
+  double rotation = 0;              ///< radians CCW
+  bool pass_through = false;        ///< DXF: copy the plan's own layers
 };
 
 /// One overrun (geom/swept/overrun.hpp) of one obstacle.

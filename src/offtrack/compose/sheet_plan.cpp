@@ -247,16 +247,16 @@ void add_plan_results(Scene& scene, const PlanCheck& c, Units units) {
     l.items.push_back(std::move(hatch));
     for (const auto& r : rings) l.add(Polyline{r, true}, "conflict");
     const Vec2 at = to(k.overrun.deepest);
-    Text t{at,
-           fmt::format("{} {}{}", k.overrun.wheels ? "wheels" : "body",
-                       format_length(k.overrun.depth, units),
-                       k.overrun.allowed ? " (mountable)" : ""),
-           HAlign::left,
-           VAlign::middle,
-           0.0,
-           std::nullopt,
-           true,
-           at};
+    Text t{
+        at,
+        fmt::format("{} {}{}", k.overrun.wheels ? "wheels" : "body",
+                    format_length(k.overrun.depth, units), k.overrun.allowed ? " (mountable)" : ""),
+        HAlign::left,
+        VAlign::middle,
+        0.0,
+        std::nullopt,
+        true,
+        at};
     labels.push_back(Item{t, "conflict_label"});
   }
   Layer& text = scene.layer(kLabelsLayer);

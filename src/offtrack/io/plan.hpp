@@ -44,7 +44,8 @@ struct Plan {
   std::vector<PlanShape> shapes;  ///< in file order
   std::vector<std::string> layers;  ///< every layer holding a shape, sorted
 
-  /// The shapes on `layer` (case-insensitive, as AutoCAD's layer names); InputError at `where`/`key` listing the layers that exist otherwise.
+  /// The shapes on `layer` (case-insensitive, as AutoCAD's layer names); InputError at
+  /// `where`/`key` listing the layers that exist otherwise.
   std::vector<const PlanShape*> on_layer(const std::string& layer, const Location& where,
                                          const std::string& key) const;
 };

@@ -111,8 +111,8 @@ void check_layer(const Plan& plan, const Table::StringItem& item) {
 }
 
 TemplatePlan read_plan_table(const Table& t, double to_m) {
-  t.only({"file", "units", "show", "obstacles", "obstacle", "clearance", "placement",
-          "pass_through"});
+  t.only(
+      {"file", "units", "show", "obstacles", "obstacle", "clearance", "placement", "pass_through"});
   TemplatePlan p;
   p.file = existing_file(t, "file");
   p.where = t.location("file");
@@ -130,8 +130,7 @@ TemplatePlan read_plan_table(const Table& t, double to_m) {
     for (const Table& o : t.array_of_tables("obstacle")) {
       o.only({"layer", "side", "kind", "mountable"});
       TemplateObstacle e;
-      const Table::StringItem layer{o.string("layer"), o.location("layer"),
-                                    o.path_of("layer")};
+      const Table::StringItem layer{o.string("layer"), o.location("layer"), o.path_of("layer")};
       check_layer(p.plan, layer);
       e.layer = layer.value;
       e.where = layer.where;

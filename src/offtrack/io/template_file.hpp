@@ -92,9 +92,9 @@ struct TemplatePlan {
   Plan plan;
   std::vector<std::string> show, obstacles;
   std::vector<TemplateObstacle> obstacle_specs;  ///< [[plan.obstacle]]; their layers are obstacles
-  double clearance = 0;        ///< metres
-  geom::Vec2 place{0.0, 0.0};  ///< metres
-  double rotation = 0;         ///< radians CCW
+  double clearance = 0;                          ///< metres
+  geom::Vec2 place{0.0, 0.0};                    ///< metres
+  double rotation = 0;                           ///< radians CCW
   bool pass_through = false;
 };
 

@@ -35,8 +35,9 @@ geom::Unit read_unit(const Table& t, std::size_t index, std::size_t count, doubl
     // One tyre (or a dual set) across the axle, inward from the track's outer face.
     u.tyre_width = t.length("tyre_width", to_m, limits::dimension);
     if (*u.tyre_width > u.track / 2)
-      throw t.error("tyre_width", fmt::format("must be at most half the track ({} m; got {} m)",
-                                              u.track / 2, *u.tyre_width),
+      throw t.error("tyre_width",
+                    fmt::format("must be at most half the track ({} m; got {} m)", u.track / 2,
+                                *u.tyre_width),
                     "the tyre width is one side's tyre (or dual set), measured across the axle");
   }
   if (auto axles = t.optional_numbers("axles")) {

@@ -18,7 +18,8 @@ const std::vector<std::string>& known_roles() {
       "lead_path", "centreline", "radii_dimensions", "angle_marks", "turn_centre", "grid",
       "title_block", "title_text", "scale_bar", "legend", "warning",
       // a base plan under a template: its lines, the clearance line, conflicts and their labels
-      "plan_lines", "clearance_line", "conflict", "conflict_hatch", "body_overrun_hatch", "conflict_label",
+      "plan_lines", "clearance_line", "conflict", "conflict_hatch", "body_overrun_hatch",
+      "conflict_label",
       // further runs of a sheet ([[run]]): their swept path outline and their paths
       "check_envelope", "check_paths", "alternate_envelope", "alternate_paths",
       // paper-style figures

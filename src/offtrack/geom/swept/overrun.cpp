@@ -160,7 +160,8 @@ double covered_length(const SegmentGrid& line, const SegmentGrid& edges, const B
     for (std::size_t j = 0; j + 1 < ts.size(); ++j) {
       if (ts[j + 1] <= ts[j]) continue;
       const Vec2 m = p + 0.5 * (ts[j] + ts[j + 1]) * (q - p);
-      if (edges.inside(m) || edges.distance(m) <= 1e-5) total += (ts[j + 1] - ts[j]) * (q - p).norm();
+      if (edges.inside(m) || edges.distance(m) <= 1e-5)
+        total += (ts[j + 1] - ts[j]) * (q - p).norm();
     }
   }
   return total;
@@ -328,7 +329,7 @@ int forbidden_side(const std::vector<Vec2>& line, const std::vector<Vec2>& lead)
 }
 
 std::vector<PolygonWithHoles> forbidden_region(const ObstacleLine& o, double reach, const Vec2& lo,
-                                              const Vec2& hi) {
+                                               const Vec2& hi) {
   Box interest;
   interest.add(lo);
   interest.add(hi);
@@ -392,7 +393,8 @@ std::vector<PolygonWithHoles> tyre_paths(const Trajectory& traj,
     traj.at(samples[k], st);
     for (std::size_t t = 0; t < tyres.size(); ++t) {
       const Tyre& ty = tyres[t];
-      const Vec2 o = unit_point(st, ty.unit, ty.x, ty.y_out), i = unit_point(st, ty.unit, ty.x, ty.y_in);
+      const Vec2 o = unit_point(st, ty.unit, ty.x, ty.y_out),
+                 i = unit_point(st, ty.unit, ty.x, ty.y_in);
       if (k > 0) {
         const auto& [po, pi_] = prev[t];
         pieces.push_back({pi_, po, o});

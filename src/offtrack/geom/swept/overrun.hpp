@@ -97,9 +97,9 @@ int forbidden_side(const std::vector<Vec2>& line, const std::vector<Vec2>& lead)
 
 /// The forbidden region of an obstacle (see above); `reach` metres for open lines, whose pieces
 /// farther than `reach` from the box [lo, hi] are left out (they cannot reach into it).
-std::vector<PolygonWithHoles> forbidden_region(
-    const ObstacleLine& obstacle, double reach,
-    const Vec2& lo = Vec2(-1e300, -1e300), const Vec2& hi = Vec2(1e300, 1e300));
+std::vector<PolygonWithHoles> forbidden_region(const ObstacleLine& obstacle, double reach,
+                                               const Vec2& lo = Vec2(-1e300, -1e300),
+                                               const Vec2& hi = Vec2(1e300, 1e300));
 
 /// The union of every tyre's swept contact line (see above), metres.
 std::vector<PolygonWithHoles> tyre_paths(const Trajectory& trajectory,

@@ -71,7 +71,8 @@ SegmentGrid::SegmentGrid(std::vector<Segment> segments) : segments_(std::move(se
     const auto& [a, b] = segments_[e];
     const Vec2 l = a.cwiseMin(b), h = a.cwiseMax(b);
     for (int y = row(l.y()); y <= row(h.y()); ++y)
-      for (int x = col(l.x()); x <= col(h.x()); ++x) cells_[index(x, y)].push_back(static_cast<int>(e));
+      for (int x = col(l.x()); x <= col(h.x()); ++x)
+        cells_[index(x, y)].push_back(static_cast<int>(e));
   }
   stamp_.assign(segments_.size(), 0);
 }
@@ -84,8 +85,7 @@ int SegmentGrid::row(double y) const {
 }
 
 bool SegmentGrid::overlaps(const Vec2& a, const Vec2& b) const {
-  return !empty() &&
-         !(b.x() < lo_.x() || b.y() < lo_.y() || a.x() > hi_.x() || a.y() > hi_.y());
+  return !empty() && !(b.x() < lo_.x() || b.y() < lo_.y() || a.x() > hi_.x() || a.y() > hi_.y());
 }
 
 void SegmentGrid::crossings(const Vec2& p, const Vec2& q, std::vector<double>& ts) const {

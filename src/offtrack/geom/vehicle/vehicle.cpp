@@ -24,8 +24,8 @@ void validate(const Vehicle& vehicle) {
     positive(u.width, "width");
     positive(u.length, "length");
     positive(u.track, "track");
-    if (u.tyre_width && !(std::isfinite(*u.tyre_width) && *u.tyre_width > 0 &&
-                          *u.tyre_width <= u.track / 2))
+    if (u.tyre_width &&
+        !(std::isfinite(*u.tyre_width) && *u.tyre_width > 0 && *u.tyre_width <= u.track / 2))
       throw std::invalid_argument(who + "tyre width must lie in (0, track / 2]");
     if (!std::isfinite(u.hitch)) throw std::invalid_argument(who + "hitch must be finite");
     if (!std::isfinite(u.front_overhang))

@@ -32,7 +32,7 @@ struct Unit {
   std::optional<double> tyre_width;  ///< metres in (0, track/2]: one tyre (or a dual set) across
                                      ///< the axle, inward from the outer face; none: the default
                                      ///< of geom/swept/overrun.hpp
-  std::optional<double> max_steer;         ///< steering lock, radians in (0, pi/2) (unit 1 only)
+  std::optional<double> max_steer;   ///< steering lock, radians in (0, pi/2) (unit 1 only)
   std::optional<double> max_articulation;  ///< limit of |theta_j - theta_{j+1}|, radians in (0, pi]
 
   /// Body extent along the unit axis, measured from the effective rear axle (metres).

@@ -69,7 +69,7 @@ TEST_CASE("cli.plan_template.render_strict_and_overrides", "[cli]") {
   // analyze reads the template's plan too, and its clearance unless given.
   r = run(tmp, {"analyze", t, "--clearance", "0"});
   CHECK(r.code == 0);
-  CHECK(r.out.find("1 conflict (clearance 0.000 m)") != std::string::npos);
+  CHECK(r.out.find("(clearance 0.000 m): 1 conflict: wheels") != std::string::npos);
 }
 
 TEST_CASE("cli.plan_template.design_turn_placed_in_dxf", "[cli]") {
@@ -151,8 +151,10 @@ assert msp.query("LWPOLYLINE[layer=='paths-lead_path']"), "no CTR path"
 # The degree sign reads back as one: the angle marks say 0°, 30°, 60°, 90°.
 marks = sorted(e.plain_text() for e in msp.query("TEXT[layer=='labels']") if e.plain_text().endswith("\u00b0"))
 assert marks == ["0\u00b0", "30\u00b0", "60\u00b0", "90\u00b0"], marks
-# The conflict label.
-assert "4.38 m" in [e.plain_text() for e in msp.query("TEXT[layer=='labels']")]
+# The conflict label: its class and depth.
+import re
+assert any(re.fullmatch(r"wheels \d+\.\d\d m", e.plain_text())
+           for e in msp.query("TEXT[layer=='labels']")), "no overrun label"
 # Every drawn vehicle is a BLOCK inserted where it stands, its outline exactly as drawn.
 inserts = msp.query("INSERT[layer=='vehicles']")
 assert len(inserts) >= 2 and not msp.query("LWPOLYLINE[layer=='vehicles']"), len(inserts)

@@ -152,10 +152,17 @@ void write_json(std::ostream& os, const Result& r) {
     const geom::ArcMetrics& a = *r.m.arc;
     w.key("turn");
     w.value(a.turn_side > 0 ? "left" : "right");
+    // With a plan: plan coordinates in the plan's units, placement included (as the conflicts).
     w.key("turn_centre");
     w.begin_array(true);
-    w.value((r.origin.x() + a.centre.x()) / to_m);
-    w.value((r.origin.y() + a.centre.y()) / to_m);
+    if (r.check.active) {
+      const geom::Vec2 c = r.check.to_plan(a.centre) / r.check.plan.metres_per_unit;
+      w.value(c.x());
+      w.value(c.y());
+    } else {
+      w.value((r.origin.x() + a.centre.x()) / to_m);
+      w.value((r.origin.y() + a.centre.y()) / to_m);
+    }
     w.end_array();
     w.key("ctr");
     w.value(a.ctr / to_m);

@@ -141,8 +141,19 @@ double SegmentGrid::distance(const Vec2& p, Vec2* nearest) const {
           }
         }
       }
-    // Cells beyond ring r are at least r cells from p's (clamped) cell, hence from p.
-    if (best <= r * cell_) break;
+    // The cells not yet visited lie in the grid's box beyond the square of rings 0..r: left of
+    // xl, right of xr, below yb or above yt. A lower bound on their distance from p (exact also
+    // for p outside the box, where the rings alone would bound it only by r cells):
+    const double xl = lo_.x() + (cx - r) * cell_, xr = lo_.x() + (cx + r + 1) * cell_;
+    const double yb = lo_.y() + (cy - r) * cell_, yt = lo_.y() + (cy + r + 1) * cell_;
+    const double ox = std::max({0.0, lo_.x() - p.x(), p.x() - hi_.x()});
+    const double oy = std::max({0.0, lo_.y() - p.y(), p.y() - hi_.y()});
+    double lower = std::numeric_limits<double>::infinity();
+    if (cx - r > 0) lower = std::min(lower, std::hypot(std::max(0.0, p.x() - xl), oy));
+    if (cx + r + 1 < nx_) lower = std::min(lower, std::hypot(std::max(0.0, xr - p.x()), oy));
+    if (cy - r > 0) lower = std::min(lower, std::hypot(ox, std::max(0.0, p.y() - yb)));
+    if (cy + r + 1 < ny_) lower = std::min(lower, std::hypot(ox, std::max(0.0, yt - p.y())));
+    if (best <= lower) break;
   }
   return best;
 }

@@ -21,6 +21,9 @@ using ClipperLib::cInt;
 using ClipperLib::IntPoint;
 using detail::SegmentGrid;
 
+/// Metres by which the bands of neighbouring pieces of an open line overlap at their joint.
+constexpr double kJoinOverlap = 1e-4;
+
 ClipperLib::Path to_path(const Ring& r) {
   ClipperLib::Path p;
   p.reserve(r.size());
@@ -226,12 +229,13 @@ std::vector<Part> parts_in(const std::vector<PolygonWithHoles>& base, const Obst
   for (const Vec2& q : {b.lo, b.hi, Vec2(b.lo.x(), b.hi.y()), Vec2(b.hi.x(), b.lo.y())})
     corner = std::max(corner, line.distance(q));
   const double reach = corner + b.diagonal() / 2 + 1.0;
-  // Only the pieces that can reach the base's box matter.
+  // Only the pieces within `near` of the base's box matter (see overrun.hpp).
+  const double near = b.diagonal() + 1.0;
   if (!o.closed) {
     bool any = false;
     for (std::size_t i = 0; i + 1 < o.points.size(); ++i) {
       const Vec2 p = o.points[i], q = o.points[i + 1];
-      if (b.gap(p.cwiseMin(q), p.cwiseMax(q)) <= reach) any = true;
+      if (b.gap(p.cwiseMin(q), p.cwiseMax(q)) <= near) any = true;
     }
     if (!any) return out;
   } else {
@@ -239,7 +243,7 @@ std::vector<Part> parts_in(const std::vector<PolygonWithHoles>& base, const Obst
     for (const Vec2& p : o.points) ob.add(p);
     if (ob.gap(b.lo, b.hi) > 0) return out;
   }
-  for (PolygonWithHoles& p : intersect(base, forbidden_region(o, reach, b.lo, b.hi))) {
+  for (PolygonWithHoles& p : intersect(base, forbidden_region(o, reach, b.lo, b.hi, near))) {
     const double a = area(p);
     if (a <= opt.touch_area) continue;
     Part part;
@@ -329,7 +333,7 @@ int forbidden_side(const std::vector<Vec2>& line, const std::vector<Vec2>& lead)
 }
 
 std::vector<PolygonWithHoles> forbidden_region(const ObstacleLine& o, double reach, const Vec2& lo,
-                                               const Vec2& hi) {
+                                               const Vec2& hi, double within) {
   Box interest;
   interest.add(lo);
   interest.add(hi);
@@ -351,21 +355,25 @@ std::vector<PolygonWithHoles> forbidden_region(const ObstacleLine& o, double rea
   for (std::size_t i = 0; i + 1 < o.points.size(); ++i)
     if ((o.points[i + 1] - o.points[i]).norm() > 0) idx.push_back(i);
   for (std::size_t m = 0; m < idx.size(); ++m) {
-    const Vec2 a = o.points[idx[m]], b = o.points[idx[m] + 1], n = normal(a, b);
-    if (interest.gap(a.cwiseMin(b), a.cwiseMax(b)) > reach) continue;  // cannot reach [lo, hi]
+    const Vec2 a0 = o.points[idx[m]], b0 = o.points[idx[m] + 1], n = normal(a0, b0);
+    // Interior joints overlap by kJoinOverlap, so the union has no slit between neighbours.
+    const Vec2 t = (b0 - a0).normalized();
+    const Vec2 a = m > 0 ? Vec2(a0 - kJoinOverlap * t) : a0;
+    const Vec2 b = m + 1 < idx.size() ? Vec2(b0 + kJoinOverlap * t) : b0;
+    if (interest.gap(a.cwiseMin(b), a.cwiseMax(b)) > std::min(reach, within)) continue;
     pieces.push_back({a, b, b + reach * n, a + reach * n});
     if (m + 1 == idx.size()) break;
-    // The wedge at b where the line turns away from the forbidden side.
-    const Vec2 c = o.points[idx[m + 1] + 1], n2 = normal(b, c);
-    const double turn = cross(b - a, c - b) * sd;  // > 0: turns towards the forbidden side
+    // The wedge at b0 where the line turns away from the forbidden side.
+    const Vec2 c = o.points[idx[m + 1] + 1], n2 = normal(b0, c);
+    const double turn = cross(b0 - a0, c - b0) * sd;  // > 0: turns towards the forbidden side
     if (turn >= 0) continue;
     const double from = std::atan2(n.y(), n.x());
     double sweep = std::atan2(n2.y(), n2.x()) - from;
     while (sweep > pi) sweep -= 2 * pi;
     while (sweep < -pi) sweep += 2 * pi;
     const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / 0.05)));
-    Ring w{b};
-    for (int j = 0; j <= steps; ++j) w.push_back(b + reach * unit(from + sweep * j / steps));
+    Ring w{b0};
+    for (int j = 0; j <= steps; ++j) w.push_back(b0 + reach * unit(from + sweep * j / steps));
     pieces.push_back(std::move(w));
   }
   return detail::union_pieces(pieces);

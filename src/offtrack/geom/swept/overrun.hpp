@@ -13,10 +13,14 @@
 // from that side (chords of 0.05 rad: sagitta < 3.2e-4 reach). find_overruns() takes reach =
 // the farthest corner of the region's box from the line + half its diagonal + 1 m, so every
 // region point is within reach - 1 m of the line and inside the band where it is beyond the line
-// (for reach < 3 km). The band has butt ends: going round the end of a kerb is allowed.
-// LIMITATION: a line that bends back on itself within `reach` towards its forbidden side (a U
-// whose inside is forbidden) lets the band of one arm reach past the other; draw such obstacles
-// as closed polygons.
+// (for reach < 3 km). Pieces farther than the region's diagonal + 1 m from its box are left out
+// (cost): a region wholly on the forbidden side of a distant stretch of line, which the lead path
+// cannot be with side = auto, is not reported. Bands of neighbouring pieces overlap by 0.1 mm at
+// their joints (else Clipper's 1 um grid can leave a slit between them): at a joint turning
+// towards the forbidden side, up to 0.1 mm of the allowed side is counted as forbidden. The band
+// has butt ends: going round the end of a kerb is allowed. LIMITATION: a line that bends back on
+// itself within `reach` towards its forbidden side (a U whose inside is forbidden) lets the band of
+// one arm reach past the other; draw such obstacles as closed polygons.
 //
 // Overrun. Each connected part P of (region ∩ forbidden region) with area > touch_area is one
 // overrun (region: the envelope grown by the clearance, clearance.hpp; a mountable kerb uses the
@@ -96,10 +100,11 @@ struct ObstacleClearance {
 int forbidden_side(const std::vector<Vec2>& line, const std::vector<Vec2>& lead);
 
 /// The forbidden region of an obstacle (see above); `reach` metres for open lines, whose pieces
-/// farther than `reach` from the box [lo, hi] are left out (they cannot reach into it).
+/// farther than min(reach, within) from the box [lo, hi] are left out.
 std::vector<PolygonWithHoles> forbidden_region(const ObstacleLine& obstacle, double reach,
                                                const Vec2& lo = Vec2(-1e300, -1e300),
-                                               const Vec2& hi = Vec2(1e300, 1e300));
+                                               const Vec2& hi = Vec2(1e300, 1e300),
+                                               double within = 1e300);
 
 /// The union of every tyre's swept contact line (see above), metres.
 std::vector<PolygonWithHoles> tyre_paths(const Trajectory& trajectory,

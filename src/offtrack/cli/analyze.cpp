@@ -152,10 +152,17 @@ void write_json(std::ostream& os, const Result& r) {
     const geom::ArcMetrics& a = *r.m.arc;
     w.key("turn");
     w.value(a.turn_side > 0 ? "left" : "right");
+    // With a plan: plan coordinates in the plan's units, placement included (as the conflicts).
     w.key("turn_centre");
     w.begin_array(true);
-    w.value((r.origin.x() + a.centre.x()) / to_m);
-    w.value((r.origin.y() + a.centre.y()) / to_m);
+    if (r.check.active) {
+      const geom::Vec2 c = r.check.to_plan(a.centre) / r.check.plan.metres_per_unit;
+      w.value(c.x());
+      w.value(c.y());
+    } else {
+      w.value((r.origin.x() + a.centre.x()) / to_m);
+      w.value((r.origin.y() + a.centre.y()) / to_m);
+    }
     w.end_array();
     w.key("ctr");
     w.value(a.ctr / to_m);
@@ -318,9 +325,7 @@ int run(const AnalyzeOptions& o) {
 
   const PlanCheck check =
       check_plan(o.plan, in.plan ? &*in.plan : nullptr, in.origin, traj, swept, units);
-  for (const auto& c : check.conflicts)
-    warn(fmt::format("conflict: layer {} entity {}: {:.3f} {} past the line", c.layer, c.handle,
-                     c.conflict.max_intrusion / to_m, unit_symbol(units)));
+  warn_conflicts(check, "");
   std::vector<RunReport> runs;
   for (const io::TemplateRun& run : in.runs) {
     geom::SolveOptions rso;
@@ -330,9 +335,7 @@ int run(const AnalyzeOptions& o) {
     geom::SweptPath rs = geom::sweep(rt, sw);
     geom::Metrics rm = geom::analyze(rt, rs, step_m);
     PlanCheck rc = check_plan(o.plan, in.plan ? &*in.plan : nullptr, run.origin, rt, rs, units);
-    for (const auto& c : rc.conflicts)
-      warn(fmt::format("conflict ({}): layer {} entity {}: {:.3f} {} past the line", run.name,
-                       c.layer, c.handle, c.conflict.max_intrusion / to_m, unit_symbol(units)));
+    warn_conflicts(rc, run.name);
     runs.push_back(RunReport{&run, std::move(rt), std::move(rs), std::move(rm), std::move(rc)});
   }
   const Result r{o, in, traj, swept, m, units, step_m, check, in.notes, in.origin, runs};

@@ -60,9 +60,13 @@ int run(const CheckArgs& a) {
     choices.version = OFFTRACK_VERSION;
     PlanArgs none;
     if (t.plan) choices.plan = plan_request(none, &*t.plan, t.units);
+    WorkTally tally;  // the caps bound the maneuver and its [[run]]s together
     check_job(t.vehicle.vehicle, t.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
-              "--tolerance");
-    sheets.push_back(compose::build_sheet(t, style, choices));
+              "--tolerance", &tally);
+    for (const io::TemplateRun& r : t.runs)
+      check_job(r.vehicle.vehicle, r.path, geom::SolveOptions{}.tolerance, "", choices.tolerance,
+                "--tolerance", &tally);
+    sheets.push_back(compose::build_sheet(t, style, choices, compose::sheet_page(t, choices)));
   }
   std::vector<Line> lines;
   for (std::size_t i = 0; i < sheets.size(); ++i) {

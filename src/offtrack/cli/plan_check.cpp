@@ -110,20 +110,20 @@ compose::PlanRequest plan_request(const PlanArgs& a, const io::TemplatePlan* t, 
         Location{a.plan, 0, 0});
     if (!a.place.empty()) r.place = checked_place(r.place, r.plan->metres_per_unit);
     if (clearance_given)
-      r.clearance = checked_clearance(parse_length(a.clearance, "--clearance",
-                                                   r.plan->metres_per_unit,
-                                                   "the plan's unit, " + r.plan->units));
+      r.clearance =
+          checked_clearance(parse_length(a.clearance, "--clearance", r.plan->metres_per_unit,
+                                         "the plan's unit, " + r.plan->units));
     r.obstacles = split(a.obstacles);
     r.show = r.obstacles;  // a plan from the command line: its obstacles are what is shown
     return r;
   }
   if (!a.place.empty()) r.place = checked_place(r.place, t ? t->plan.metres_per_unit : to_m);
   if (clearance_given)
-    r.clearance = checked_clearance(
-        t ? parse_length(a.clearance, "--clearance", t->plan.metres_per_unit,
-                         "the plan's unit, " + t->plan.units)
-          : parse_length(a.clearance, "--clearance", to_m,
-                         "the output unit, " + std::string(unit_symbol(units))));
+    r.clearance =
+        checked_clearance(t ? parse_length(a.clearance, "--clearance", t->plan.metres_per_unit,
+                                           "the plan's unit, " + t->plan.units)
+                            : parse_length(a.clearance, "--clearance", to_m,
+                                           "the output unit, " + std::string(unit_symbol(units))));
   if (!a.plan_units.empty())
     throw InputError({}, "--plan-units", "needs --plan", "give the plan file with --plan");
   if (!t) {

@@ -8,8 +8,8 @@ option(OFFTRACK_BUILD_TESTS "Build the tests" ${OFFTRACK_IS_TOP_LEVEL})
 # The benchmarks (bench/) print tables for the issue notes; a user's build does not need them, and
 # CI builds them (.ci/run) so they keep compiling.
 option(OFFTRACK_BUILD_BENCH "Build the benchmarks" OFF)
-option(OFFTRACK_UNITY_BUILD "Compile each folder's files together as one unit (a unity build;
-       the default compiles file by file: cmake/OfftrackSources.cmake)" OFF)
+option(OFFTRACK_UNITY_BUILD "Compile each folder's files together as one unit (a geom room, a layer,
+       a test suite); OFF compiles file by file (cmake/OfftrackSources.cmake)" ON)
 option(OFFTRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see tools/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -16,13 +16,14 @@ function(offtrack_check_sources dir)
   endforeach()
 endfunction()
 
-# Every library, the command and every test suite compiles file by file (the default), so that an
-# edit rebuilds the files that include what changed and nothing else, and compile_commands.json
-# lists every source. What a unity build saved, parsing the heavy headers once per target, is
-# mostly won back by one precompiled header a target (offtrack_precompile). With
-# OFFTRACK_UNITY_BUILD=ON each folder (a geom room, a layer, a test suite) is one unity unit
-# instead; measured against file by file in the issue-17 note, and compiled by CI so it keeps
-# building. In unity mode, names at file scope must be unique within a folder.
+# Each folder — a geom room, a layer, a test suite — is one unity unit by default
+# (OFFTRACK_UNITY_BUILD=ON): the heavy headers its files share (Eigen, Boost, toml++, CLI11, Catch2)
+# are parsed and their inline code compiled once a folder, not once a file. Measured against file
+# by file (CHANGELOG.md, Unreleased; the issue-17 note): a clean build takes 1.14x the CPU time of
+# one unit a whole target, where file by file takes 2.36x; an edited .cpp rebuilds only its folder
+# (7.8 s wall to relink the command, 7.2 s file by file). OFFTRACK_UNITY_BUILD=OFF compiles file by
+# file, so that compile_commands.json lists every source for clangd and clang-tidy; CI's sanitizer
+# build uses it, so that mode keeps compiling. Names at file scope must be unique within a folder.
 #
 #   offtrack_unity_build(<target>)
 function(offtrack_unity_build target)
@@ -45,12 +46,16 @@ function(offtrack_unity_build target)
   endforeach()
 endfunction()
 
-# One precompiled header for a target: the heavy third-party and standard headers most of its
-# files include. A precompiled header changes no result (it is the same text, parsed once).
+# One precompiled header for a target compiled file by file: the heavy third-party and standard
+# headers most of its files include. A unity build parses them once a folder anyway, and the
+# header's own compile (about 11 s a target) would cost more than it saves, so it has none. A
+# precompiled header changes no result (it is the same text, parsed once).
 #
 #   offtrack_precompile(<target> <header...>)
 function(offtrack_precompile target)
-  target_precompile_headers(${target} PRIVATE ${ARGN})
+  if(NOT OFFTRACK_UNITY_BUILD)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
 endfunction()
 
 # Code off the hot path — the readers, the composition of scenes and the command, which parse

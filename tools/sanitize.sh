@@ -11,9 +11,9 @@
 #                    suites only)
 #     CTEST_REGEX    the tests matching it (builds everything), e.g. '^cli\.trace\.'
 # Prints the wall and CPU time of the build and of the tests. Run it with `nice` on a shared
-# machine. The sanitizer build is a unity build, one unit a folder (-DOFFTRACK_UNITY_BUILD=ON): it
-# compiles in less CPU time than file by file, and it is how CI checks that the other build mode
-# still compiles (the README's build is file by file).
+# machine. The sanitizer build compiles file by file (-DOFFTRACK_UNITY_BUILD=OFF): it is how CI
+# checks that the other build mode still compiles (the README's build is one unit a folder), and
+# a sanitizer report then names the file it came from.
 set -eu
 cd "$(dirname "$0")/.."
 dir=build-sanitize
@@ -27,7 +27,7 @@ command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
 cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DOFFTRACK_BUILD_BENCH=OFF \
-  -DOFFTRACK_UNITY_BUILD=ON >/dev/null
+  -DOFFTRACK_UNITY_BUILD=OFF >/dev/null
 # The fuzz-regression replayers (fuzz/replay.cmake): one a folder of fuzz/regressions/ with files.
 replay_targets() {
   for d in fuzz/regressions/*/; do

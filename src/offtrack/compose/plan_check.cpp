@@ -128,8 +128,22 @@ PlanCheck check_plan(const PlanRequest& r, const geom::Vec2& path_origin,
   for (const geom::Track& t : swept.tracks)
     if (t.kind == geom::TrackKind::lead_point) lead = t.points;
 
+  // Work cap (geom/solve/work.hpp): the vertices of every obstacle after flattening its arcs,
+  // estimated before any is flattened.
+  std::vector<geom::Obstacle> all;
+  for (const std::string& layer : r.obstacles)
+    for (const io::PlanShape* s : c.plan.on_layer(layer, r.obstacles_where, r.obstacles_key)) {
+      geom::Obstacle o;
+      for (const geom::Vec2& q : s->points) o.points.push_back(c.to_path(q));
+      o.bulges = s->bulges;
+      o.closed = s->closed;
+      all.push_back(std::move(o));
+    }
+  geom::check_work(geom::estimate_obstacle_work(all, kFlatten), geom::kMaxObstacleWork,
+                   "obstacle vertices after flattening the plan's arcs",
+                   "draw the obstacles on layers of their own, or name fewer --obstacles layers");
+
   std::vector<Built> built;
-  double obstacle_work = 0;  // vertices after flattening, against geom::kMaxObstacleWork
   for (const std::string& layer : r.obstacles) {
     const std::vector<const io::PlanShape*> shapes =
         c.plan.on_layer(layer, r.obstacles_where, r.obstacles_key);
@@ -145,12 +159,6 @@ PlanCheck check_plan(const PlanRequest& r, const geom::Vec2& path_origin,
       for (const geom::Vec2& q : s->points) o.points.push_back(c.to_path(q));
       o.bulges = s->bulges;
       o.closed = s->closed;
-      // Work cap (geom/solve/work.hpp), counted before the arcs are flattened.
-      obstacle_work += geom::estimate_obstacle_work({o}, kFlatten);
-      geom::check_work(obstacle_work, geom::kMaxObstacleWork,
-                       "obstacle vertices after flattening the plan's arcs",
-                       "draw the obstacles on layers of their own, or name fewer --obstacles "
-                       "layers");
       std::vector<geom::Vec2> pts = geom::flatten(o, kFlatten);
       if (s->closed && pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
       geom::Vec2 at;

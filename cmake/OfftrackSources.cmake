@@ -16,7 +16,7 @@ function(offtrack_check_sources dir)
   endforeach()
 endfunction()
 
-# Each folder — a geom room, a layer, a test suite — is one unity unit by default
+# Each folder of the libraries and the command — a geom room, a layer — is one unity unit by default
 # (OFFTRACK_UNITY_BUILD=ON): the heavy headers its files share (Eigen, Boost, toml++, CLI11, Catch2)
 # are parsed and their inline code compiled once a folder, not once a file. Measured against file
 # by file (CHANGELOG.md, Unreleased; the issue-17 note): a clean build takes 1.14x the CPU time of

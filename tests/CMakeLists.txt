@@ -34,7 +34,10 @@ target_precompile_headers(offtrack_test_pch PRIVATE
   <catch2/catch.hpp> <Eigen/Core> <nlohmann/json.hpp> <algorithm> <cmath> <filesystem> <fstream>
   <functional> <sstream> <string> <vector>)
 
-# tests/<area>/*.cpp -> test_<area>: offtrack_add_test_suite(AREA SOURCES ... LIBS ...).
+# tests/<area>/*.cpp -> test_<area>: offtrack_add_test_suite(AREA SOURCES ... LIBS ...). The
+# suites compile file by file in either build mode, on the shared precompiled header: each test
+# file keeps its own helpers and using-declarations (one unity unit a suite would make every
+# file's anonymous helpers and `using` reach the others).
 function(offtrack_add_test_suite area)
   cmake_parse_arguments(PARSE_ARGV 1 suite "" "" "SOURCES;LIBS")
   offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR}/${area} ${suite_SOURCES})
@@ -42,7 +45,6 @@ function(offtrack_add_test_suite area)
   add_executable(test_${area} ${suite_SOURCES} $<TARGET_OBJECTS:offtrack_catch_main>)
   target_link_libraries(test_${area} PRIVATE offtrack_test_common ${suite_LIBS})
   target_precompile_headers(test_${area} REUSE_FROM offtrack_test_pch)
-  offtrack_unity_build(test_${area})
   if(TARGET offtrack)
     add_dependencies(test_${area} offtrack)
   endif()

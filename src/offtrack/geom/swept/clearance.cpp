@@ -1,5 +1,6 @@
 // Clearance offset and conflicts. See clearance.hpp.
 #include "offtrack/geom/swept/clearance.hpp"
+#include "offtrack/geom/swept/convex_overlap.hpp"
 
 #include "offtrack/geom/swept/segment_grid.hpp"
 
@@ -23,12 +24,6 @@ Ring canonical_ring(Ring r) {
   });
   std::rotate(r.begin(), lo, r.end());
   return r;
-}
-
-double ring_area(const Ring& r) {
-  double a = 0;
-  for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i], r[(i + 1) % r.size()]);
-  return a / 2;
 }
 
 }  // namespace
@@ -75,20 +70,20 @@ std::vector<PolygonWithHoles> offset_envelope(const std::vector<PolygonWithHoles
     stack.pop_back();
     PolygonWithHoles pw;
     pw.outer = to_ring(n->Contour);
-    if (ring_area(pw.outer) < 0) std::reverse(pw.outer.begin() + 1, pw.outer.end());
+    if (signed_area(pw.outer) < 0) std::reverse(pw.outer.begin() + 1, pw.outer.end());
     for (const ClipperLib::PolyNode* h : n->Childs) {
       Ring hr = to_ring(h->Contour);
-      if (ring_area(hr) > 0) std::reverse(hr.begin() + 1, hr.end());
+      if (signed_area(hr) > 0) std::reverse(hr.begin() + 1, hr.end());
       pw.holes.push_back(std::move(hr));
       for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
     }
     std::sort(pw.holes.begin(), pw.holes.end(), [](const Ring& a, const Ring& b) {
-      return std::abs(ring_area(a)) > std::abs(ring_area(b));
+      return std::abs(signed_area(a)) > std::abs(signed_area(b));
     });
     out.push_back(std::move(pw));
   }
   std::sort(out.begin(), out.end(), [](const PolygonWithHoles& a, const PolygonWithHoles& b) {
-    const double aa = ring_area(a.outer), ab = ring_area(b.outer);
+    const double aa = signed_area(a.outer), ab = signed_area(b.outer);
     if (aa != ab) return aa > ab;
     return a.outer.front().x() < b.outer.front().x();
   });

@@ -1,5 +1,6 @@
 // Overrun depth, area and length, wheels vs body, least clearance, chaining. See overrun.hpp.
 #include "offtrack/geom/swept/overrun.hpp"
+#include "offtrack/geom/swept/convex_overlap.hpp"
 
 #include <polyclipping/clipper.hpp>
 
@@ -75,12 +76,6 @@ std::vector<PolygonWithHoles> from_tree(const ClipperLib::PolyTree& tree) {
     return pa.x() < pb.x() || (pa.x() == pb.x() && pa.y() < pb.y());
   });
   return out;
-}
-
-double ring_area(const Ring& r) {
-  double a = 0;
-  for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i], r[(i + 1) % r.size()]);
-  return a / 2;
 }
 
 struct Box {
@@ -259,8 +254,8 @@ std::vector<Part> parts_in(const std::vector<PolygonWithHoles>& base, const Obst
 }  // namespace
 
 double area(const PolygonWithHoles& p) {
-  double a = std::abs(ring_area(p.outer));
-  for (const Ring& h : p.holes) a -= std::abs(ring_area(h));
+  double a = std::abs(signed_area(p.outer));
+  for (const Ring& h : p.holes) a -= std::abs(signed_area(h));
   return a;
 }
 
@@ -340,7 +335,7 @@ std::vector<PolygonWithHoles> forbidden_region(const ObstacleLine& o, double rea
   std::vector<Ring> pieces;
   if (o.closed) {
     Ring r = o.points;
-    if (ring_area(r) < 0) std::reverse(r.begin(), r.end());
+    if (signed_area(r) < 0) std::reverse(r.begin(), r.end());
     pieces.push_back(std::move(r));
     return detail::union_pieces(pieces);
   }
@@ -412,7 +407,7 @@ std::vector<PolygonWithHoles> tyre_paths(const Trajectory& traj,
     }
   }
   // Drop degenerate triangles (no motion): union_pieces normalises orientation.
-  std::erase_if(pieces, [](const Ring& r) { return std::abs(ring_area(r)) < 1e-12; });
+  std::erase_if(pieces, [](const Ring& r) { return std::abs(signed_area(r)) < 1e-12; });
   return detail::union_pieces(pieces);
 }
 

@@ -1,14 +1,15 @@
 // Benchmark (not a test): the rear-body pitch of the toroidal-wheel bicycle (Wang 2016 Fig. 2
 // data) on a 181 x 181 grid of steer in [-90, 90] deg and roll in [-45, 45] deg, one core:
 // Newton warm-started from the neighbour (geom::bicycle::pitch_grid), Newton from the upright
-// closed form at every node, and the closed-form knife-edge quartic; best of 5 runs. Prints one
-// table.
+// closed form at every node, and the closed-form knife-edge quartic; the median of 7 runs with
+// the fastest and slowest. Prints one table.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include "offtrack/geom/bicycle/grid.hpp"
 #include "offtrack/geom/bicycle/pitch.hpp"
@@ -23,15 +24,21 @@ namespace {
 constexpr int n = 181;
 const double s_max = rad(90), r_max = rad(45);
 
-double best_ms(const std::function<void()>& f) {
-  double best = INFINITY;
-  for (int k = 0; k < 5; ++k) {
+/// Wall time of `f` in ms over 7 runs: median, fastest, slowest.
+struct Timing {
+  double median = 0, min = 0, max = 0;
+};
+
+Timing time_ms(const std::function<void()>& f) {
+  std::vector<double> runs;
+  for (int k = 0; k < 7; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
     const auto t1 = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    runs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
-  return best;
+  std::sort(runs.begin(), runs.end());
+  return {runs[runs.size() / 2], runs.front(), runs.back()};
 }
 
 }  // namespace
@@ -42,11 +49,11 @@ int main() {
   knife.r_r = knife.r_f = 0;
 
   PitchGrid warm;
-  const double t_warm = best_ms([&] { warm = pitch_grid(p, -s_max, s_max, n, -r_max, r_max, n); });
+  const Timing t_warm = time_ms([&] { warm = pitch_grid(p, -s_max, s_max, n, -r_max, r_max, n); });
 
   long cold_steps = 0;
   double sink = 0;
-  const double t_cold = best_ms([&] {
+  const Timing t_cold = time_ms([&] {
     cold_steps = 0;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
@@ -58,10 +65,10 @@ int main() {
   });
 
   PitchGrid knife_newton;
-  const double t_knife_newton =
-      best_ms([&] { knife_newton = pitch_grid(knife, -s_max, s_max, n, -r_max, r_max, n); });
+  const Timing t_knife_newton =
+      time_ms([&] { knife_newton = pitch_grid(knife, -s_max, s_max, n, -r_max, r_max, n); });
   double worst = 0;
-  const double t_quartic = best_ms([&] {
+  const Timing t_quartic = time_ms([&] {
     worst = 0;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
@@ -76,21 +83,24 @@ int main() {
   const double nodes = static_cast<double>(n) * n;
   fmt::print(
       "Pitch x1(roll, steer), Wang 2016 Table 1, {} x {} nodes (steer +-90 deg, roll "
-      "+-45 deg), one core, best of 5\n\n",
+      "+-45 deg), one core, median of 7 runs [fastest, slowest]\n\n",
       n, n);
-  fmt::print("{:<44} {:>10} {:>12} {:>14}\n", "method", "time [ms]", "evals/node", "us/node");
-  fmt::print("{:<44} {:>10.2f} {:>12.2f} {:>14.3f}\n",
-             "Newton, warm start from neighbour (toroidal)", t_warm, warm.newton_steps / nodes,
-             1e3 * t_warm / nodes);
-  fmt::print("{:<44} {:>10.2f} {:>12.2f} {:>14.3f}\n",
-             "Newton, cold start at every node (toroidal)", t_cold, cold_steps / nodes,
-             1e3 * t_cold / nodes);
-  fmt::print("{:<44} {:>10.2f} {:>12.2f} {:>14.3f}\n", "Newton, warm start (knife edge)",
-             t_knife_newton, knife_newton.newton_steps / nodes, 1e3 * t_knife_newton / nodes);
-  fmt::print("{:<44} {:>10.2f} {:>12} {:>14.3f}\n", "closed-form quartic (knife edge)", t_quartic,
-             "-", 1e3 * t_quartic / nodes);
+  fmt::print("{:<44} {:>10} {:>20} {:>12} {:>14}\n", "method", "time [ms]", "[min, max]",
+             "evals/node", "us/node");
+  const auto row = [&](const char* method, const Timing& t, const std::string& evals) {
+    fmt::print("{:<44} {:>10.2f} {:>20} {:>12} {:>14.3f}\n", method, t.median,
+               fmt::format("[{:.2f}, {:.2f}]", t.min, t.max), evals, 1e3 * t.median / nodes);
+  };
+  row("Newton, warm start from neighbour (toroidal)", t_warm,
+      fmt::format("{:.2f}", warm.newton_steps / nodes));
+  row("Newton, cold start at every node (toroidal)", t_cold,
+      fmt::format("{:.2f}", cold_steps / nodes));
+  row("Newton, warm start (knife edge)", t_knife_newton,
+      fmt::format("{:.2f}", knife_newton.newton_steps / nodes));
+  row("closed-form quartic (knife edge)", t_quartic, "-");
   fmt::print("\npitch range over the grid: {:.6f} .. {:.6f} deg\n", deg(*lo), deg(*hi));
   fmt::print("knife edge: max |Newton - quartic| = {:.3g} rad\n", worst);
-  fmt::print("target: < 50 ms for the warm-started grid ({})\n", t_warm < 50 ? "met" : "NOT met");
+  fmt::print("target: < 50 ms for the warm-started grid, median ({})\n",
+             t_warm.median < 50 ? "met" : "NOT met");
   return sink == 12345.678 ? 1 : 0;  // keeps the cold loop
 }

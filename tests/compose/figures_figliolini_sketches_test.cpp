@@ -17,7 +17,7 @@ TEST_CASE("compose.figures_figliolini_sketches.catalogue_entries_and_bad_paramet
     const FigureDef* def = find_figure(n);
     REQUIRE(def != nullptr);
     CHECK(def->vehicle.empty());
-    CHECK_NOTHROW(make_figure(*def, {}));
+    CHECK(!make_figure(*def, {}).scene.layers.empty());  // content: compose.figure_content
     CHECK_THROWS_AS(make_figure(*def, {{"a", 0}}), std::invalid_argument);
   }
   CHECK_THROWS_AS(make_figure(*find_figure("figliolini-1"), {{"s", 5}}), std::invalid_argument);

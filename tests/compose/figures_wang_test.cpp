@@ -25,7 +25,8 @@ TEST_CASE("compose.figures_wang.catalogue_entries_and_bad_parameters") {
                   std::invalid_argument);
   CHECK_THROWS_AS(make_figure(*find_figure("bicycle-pitch-curves"), {{"n", 7}}),
                   std::invalid_argument);
-  CHECK_NOTHROW(make_figure(*map, {{"n", 11}}));
+  const render::Figure small = make_figure(*map, {{"n", 11}});  // the coarsest grid it takes
+  CHECK(small.scene.find("colour_bar") != nullptr);
 }
 
 TEST_CASE("compose.figures_wang.grid_nodes_are_the_solver_s_pitch") {

@@ -1,7 +1,7 @@
 // The label placer's raster (render/ink_raster.hpp, render/label_grid.hpp) against brute force:
 // the separable dilation against marking a disc around every inked cell, the count of inked
 // cells under a rotated rectangle against testing every cell of the page, and the page drawn in
-// bands against the page drawn at once.
+// bands against the page drawn at once; a blank row is not stored, before or after a dilation.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -27,15 +27,37 @@ using detail::Rect;
 
 namespace {
 
-/// A raster of `w` x `h` cells with about one cell in `sparsity` inked (seeded: reproducible).
-InkRaster random_raster(int w, int h, int sparsity, unsigned seed) {
+/// A raster of `w` x `h` cells with about one cell in `sparsity` inked (seeded: reproducible),
+/// in the rows for which `inked_row` is true (all by default).
+template <class Rows = bool (*)(int)>
+InkRaster random_raster(
+    int w, int h, int sparsity, unsigned seed, Rows inked_row = [](int) { return true; }) {
   std::mt19937 gen(seed);
   std::uniform_int_distribution<int> pick(0, sparsity - 1);
   InkRaster r(w, h, 5.0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      if (pick(gen) == 0) r.set(x, y);
+      if (pick(gen) == 0 && inked_row(y)) r.set(x, y);
   return r;
+}
+
+/// Cells of `in` dilated by `radius` cells, by brute force: a disc around every inked cell.
+std::vector<std::vector<bool>> brute_dilation(const InkRaster& in, double radius) {
+  const int reach = static_cast<int>(std::ceil(radius));
+  std::vector<std::vector<bool>> out(static_cast<std::size_t>(in.height()),
+                                     std::vector<bool>(static_cast<std::size_t>(in.width())));
+  for (int y = 0; y < in.height(); ++y)
+    for (int x = 0; x < in.width(); ++x) {
+      if (!in.get(x, y)) continue;
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const int u = x + dx, v = y + dy;
+          if (dx * dx + dy * dy <= radius * radius + 1e-9 && u >= 0 && v >= 0 && u < in.width() &&
+              v < in.height())
+            out[static_cast<std::size_t>(v)][static_cast<std::size_t>(u)] = true;
+        }
+    }
+  return out;
 }
 
 }  // namespace
@@ -48,19 +70,13 @@ TEST_CASE("render.ink_raster.dilation_is_the_disc_around_every_inked_cell") {
       const InkRaster in = random_raster(w, 37, 40, static_cast<unsigned>(w * 10 + radius * 4));
       InkRaster fast = in;
       fast.dilate(radius);
-      const int reach = static_cast<int>(std::ceil(radius));
+      const auto want = brute_dilation(in, radius);
       int mismatches = 0, inked = 0;
       for (int v = 0; v < in.height(); ++v)
         for (int u = 0; u < w; ++u) {
-          bool want = false;
-          for (int dy = -reach; dy <= reach && !want; ++dy)
-            for (int dx = -reach; dx <= reach && !want; ++dx) {
-              const int x = u - dx, y = v - dy;
-              want = dx * dx + dy * dy <= radius * radius + 1e-9 && x >= 0 && y >= 0 && x < w &&
-                     y < in.height() && in.get(x, y);
-            }
-          mismatches += want != fast.get(u, v) ? 1 : 0;
-          inked += want ? 1 : 0;
+          const bool cell = want[static_cast<std::size_t>(v)][static_cast<std::size_t>(u)];
+          mismatches += cell != fast.get(u, v) ? 1 : 0;
+          inked += cell ? 1 : 0;
         }
       INFO("width " << w << ", radius " << radius);
       CHECK(mismatches == 0);
@@ -116,8 +132,8 @@ TEST_CASE("render.ink_raster.covered_counts_every_inked_cell_centre_inside") {
 }
 
 TEST_CASE("render.ink_raster.bands_draw_the_page_drawn_at_once") {
-  // Lines, a dashed arc, a filled polygon and text crossing the band borders (256 rows of
-  // A4 landscape at 5 px/mm: 1050 rows), drawn in bands of 256, 7 and 1 rows and at once.
+  // Lines, a dashed arc, a filled polygon and text crossing the band borders (A4 landscape at
+  // 5 px/mm: 1050 rows), drawn in bands of kInkBandRows, 256, 7 and 1 rows and at once.
   Scene scene;
   Layer& world = scene.layer("world", Space::world);
   world.add(Polyline{{Vec2(10, 20), Vec2(250, 190), Vec2(50, 180)}, false}, "envelope_outline");
@@ -140,7 +156,7 @@ TEST_CASE("render.ink_raster.bands_draw_the_page_drawn_at_once") {
   for (int y = 0; y < whole.height(); ++y)
     for (int x = 0; x < whole.width(); ++x) inked += whole.get(x, y) ? 1 : 0;
   CHECK(inked > 1000);
-  for (const int band : {detail::kInkBandRows, 7, 1}) {
+  for (const int band : {detail::kInkBandRows, 256, 7, 1}) {
     const InkRaster banded = detail::rasterize_ink(laid.layers, default_style(), page, placement,
                                                    kPlacerPxPerMm, 0.97, band);
     REQUIRE(banded.width() == whole.width());
@@ -151,4 +167,43 @@ TEST_CASE("render.ink_raster.bands_draw_the_page_drawn_at_once") {
     INFO("band " << band);
     CHECK(differ == 0);
   }
+}
+
+TEST_CASE("render.ink_raster.blank_rows_are_not_stored") {
+  // Ink in two bands of rows (10..14 and 30..31) of 60: only those rows are stored; the in-place
+  // dilation stores exactly the rows within its reach of them and is the brute-force disc.
+  const auto in_bands = [](int y) { return (y >= 10 && y <= 14) || (y >= 30 && y <= 31); };
+  for (const int w : {61, 130})
+    for (const double radius : {0.0, 1.0, 2.25, 3.7}) {
+      const InkRaster in = random_raster(w, 60, 6, static_cast<unsigned>(w + radius * 8), in_bands);
+      int inked_rows = 0;
+      for (int y = 0; y < in.height(); ++y) {
+        bool inked = false;
+        for (int x = 0; x < w; ++x) inked = inked || in.get(x, y);
+        inked_rows += inked ? 1 : 0;
+      }
+      INFO("width " << w << ", radius " << radius);
+      REQUIRE(inked_rows == 7);  // every row of the bands has ink at this sparsity
+      CHECK(in.rows_stored() == 7);
+      InkRaster fast = in;  // a copy stores the same rows
+      CHECK(fast.rows_stored() == 7);
+      fast.dilate(radius);
+      const auto want = brute_dilation(in, radius);
+      int mismatches = 0, want_rows = 0;
+      for (int v = 0; v < in.height(); ++v) {
+        bool row_inked = false;
+        for (int u = 0; u < w; ++u) {
+          const bool cell = want[static_cast<std::size_t>(v)][static_cast<std::size_t>(u)];
+          mismatches += cell != fast.get(u, v) ? 1 : 0;
+          row_inked = row_inked || cell;
+        }
+        want_rows += row_inked ? 1 : 0;
+      }
+      CHECK(mismatches == 0);
+      CHECK(fast.rows_stored() == want_rows);
+      CHECK(in.rows_stored() == 7);  // the copy was dilated, not the original
+      fast.clear();
+      CHECK(fast.rows_stored() == 0);
+      CHECK_FALSE(fast.any(0, 0, w - 1, fast.height() - 1));
+    }
 }

@@ -42,10 +42,41 @@ InkRaster::InkRaster(int width, int height, double px_per_mm)
       height_(std::max(height, 0)),
       words_((std::max(width, 0) + 63) / 64),
       px_per_mm_(px_per_mm),
-      bits_(static_cast<std::size_t>(words_) * static_cast<std::size_t>(height_), 0) {}
+      rows_(static_cast<std::size_t>(height_)),
+      blank_(static_cast<std::size_t>(words_), 0) {}
+
+InkRaster::InkRaster(const InkRaster& other)
+    : width_(other.width_),
+      height_(other.height_),
+      words_(other.words_),
+      px_per_mm_(other.px_per_mm_),
+      rows_(other.rows_.size()),
+      blank_(other.blank_) {
+  for (std::size_t y = 0; y < rows_.size(); ++y)
+    if (other.rows_[y]) {
+      rows_[y] = std::make_unique<std::uint64_t[]>(static_cast<std::size_t>(words_));
+      std::copy_n(other.rows_[y].get(), words_, rows_[y].get());
+    }
+}
+
+InkRaster& InkRaster::operator=(const InkRaster& other) {
+  if (this != &other) *this = InkRaster(other);
+  return *this;
+}
+
+std::uint64_t* InkRaster::row(int y) {
+  Row& r = rows_[static_cast<std::size_t>(y)];
+  if (!r) r = std::make_unique<std::uint64_t[]>(static_cast<std::size_t>(words_));  // zeroed
+  return r.get();
+}
 
 void InkRaster::clear() {
-  std::fill(bits_.begin(), bits_.end(), 0);
+  for (Row& r : rows_) r.reset();
+}
+
+int InkRaster::rows_stored() const {
+  return static_cast<int>(
+      std::count_if(rows_.begin(), rows_.end(), [](const Row& r) { return r != nullptr; }));
 }
 
 void InkRaster::trim(std::uint64_t* r) const {
@@ -66,28 +97,52 @@ void InkRaster::dilate(double radius_px) {
   for (const int hw : half)
     if (hw >= 0 && std::find(widths.begin(), widths.end(), hw) == widths.end())
       widths.push_back(hw);
-  std::vector<std::vector<std::uint64_t>> widened(widths.size());
-  for (std::size_t i = 0; i < widths.size(); ++i) {
-    widened[i].assign(bits_.size(), 0);
-    for (int y = 0; y < height_; ++y) {
-      std::uint64_t* o = widened[i].data() + static_cast<std::size_t>(y) * words_;
+  const auto width_index = [&](int hw) {
+    return static_cast<std::size_t>(std::find(widths.begin(), widths.end(), hw) - widths.begin());
+  };
+  // In place, a row at a time: output row v takes the input rows v - reach .. v + reach, so the
+  // widened input rows of that window are kept in a ring (slot y mod span), each made before its
+  // row is overwritten (row v + reach is made at step v, and overwritten at step v + reach).
+  const int span = 2 * reach + 1;
+  const std::size_t words = static_cast<std::size_t>(words_);
+  std::vector<std::uint64_t> ring(widths.size() * static_cast<std::size_t>(span) * words, 0);
+  std::vector<char> ring_blank(static_cast<std::size_t>(span), 1);
+  const auto slot = [&](std::size_t i, int y) {
+    return ring.data() +
+           (i * static_cast<std::size_t>(span) + static_cast<std::size_t>(y % span)) * words;
+  };
+  const auto widen = [&](int y) {
+    const bool blank = !rows_[static_cast<std::size_t>(y)];
+    ring_blank[static_cast<std::size_t>(y % span)] = blank ? 1 : 0;
+    if (blank) return;
+    for (std::size_t i = 0; i < widths.size(); ++i) {
+      std::uint64_t* o = slot(i, y);
+      std::fill(o, o + words, 0);
       for (int s = -widths[i]; s <= widths[i]; ++s) or_shifted(row(y), o, words_, s);
       trim(o);
     }
-  }
-  std::vector<std::uint64_t> out(bits_.size(), 0);
+  };
+  for (int y = 0; y < std::min(reach, height_); ++y) widen(y);
+  std::vector<std::uint64_t> out(words, 0);
   for (int v = 0; v < height_; ++v) {
-    std::uint64_t* o = out.data() + static_cast<std::size_t>(v) * words_;
+    if (v + reach < height_) widen(v + reach);
+    std::fill(out.begin(), out.end(), 0);
+    bool inked = false;
     for (int dy = -reach; dy <= reach; ++dy) {
-      const int y = v - dy, hw = half[dy + reach];
-      if (hw < 0 || y < 0 || y >= height_) continue;
-      const std::size_t i =
-          static_cast<std::size_t>(std::find(widths.begin(), widths.end(), hw) - widths.begin());
-      const std::uint64_t* in = widened[i].data() + static_cast<std::size_t>(y) * words_;
-      for (int w = 0; w < words_; ++w) o[w] |= in[w];
+      const int y = v - dy, hw = half[static_cast<std::size_t>(dy + reach)];
+      if (hw < 0 || y < 0 || y >= height_ || ring_blank[static_cast<std::size_t>(y % span)])
+        continue;
+      const std::uint64_t* in = slot(width_index(hw), y);
+      for (std::size_t w = 0; w < words; ++w) out[w] |= in[w];
+      inked = true;
     }
+    Row& r = rows_[static_cast<std::size_t>(v)];
+    if (!inked) {
+      r.reset();
+      continue;
+    }
+    std::copy(out.begin(), out.end(), row(v));
   }
-  bits_ = std::move(out);
 }
 
 void InkRaster::or_row(int y, const std::vector<std::uint64_t>& columns) {
@@ -108,6 +163,7 @@ bool InkRaster::any(int x0, int y0, int x1, int y1) const {
   const std::uint64_t last =
       (x1 & 63) == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << ((x1 & 63) + 1)) - 1;
   for (int y = y0; y <= y1; ++y) {
+    if (!rows_[static_cast<std::size_t>(y)]) continue;  // blank
     const std::uint64_t* r = row(y);
     if (w0 == w1) {
       if (r[w0] & first & last) return true;

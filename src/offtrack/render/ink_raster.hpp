@@ -4,10 +4,15 @@
 // top of the page, column 0 at its left edge, `px_per_mm` cells a mm. rasterize_ink() draws
 // laid-out layers with Cairo (cairo_painter.hpp, the backends' own drawing, not a backend) in
 // bands of rows, so the Cairo surface it needs is a strip of the page, not the page.
+//
+// Memory. A row is stored only once a cell of it is inked (an ANSI C page at 5 px/mm is 2 160
+// rows of 352 bytes, 760 kB a raster): the placer keeps seven rasters, four of them (the labels
+// placed, the markers, the vehicles) mostly blank rows, and dilate() works in place.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "offtrack/render/layout.hpp"
@@ -19,6 +24,10 @@ class InkRaster {
   InkRaster() = default;
   /// An empty raster of `width` x `height` cells (both >= 0).
   InkRaster(int width, int height, double px_per_mm);
+  InkRaster(const InkRaster& other);
+  InkRaster& operator=(const InkRaster& other);
+  InkRaster(InkRaster&&) noexcept = default;
+  InkRaster& operator=(InkRaster&&) noexcept = default;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -30,8 +39,10 @@ class InkRaster {
   bool get(int x, int y) const { return ((row(y)[x >> 6] >> (x & 63)) & 1u) != 0; }
   /// Inks cell (x, y), on the raster.
   void set(int x, int y) { row(y)[x >> 6] |= std::uint64_t{1} << (x & 63); }
-  /// Clears every cell.
+  /// Clears every cell (and frees the rows).
   void clear();
+  /// Rows stored (with an inked cell once).
+  int rows_stored() const;
 
   /// Inks every cell within `radius_px` cells of an inked one: the cells (u, v) with
   /// (u - x)^2 + (v - y)^2 <= radius_px^2 of an inked (x, y), on the raster. Separable: a disc is
@@ -70,23 +81,26 @@ class InkRaster {
   int words() const { return words_; }
 
  private:
+  using Row = std::unique_ptr<std::uint64_t[]>;
+  /// Row y's words; a row never inked reads as the blank row.
   const std::uint64_t* row(int y) const {
-    return bits_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(words_);
+    const Row& r = rows_[static_cast<std::size_t>(y)];
+    return r ? r.get() : blank_.data();
   }
-  std::uint64_t* row(int y) {
-    return bits_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(words_);
-  }
+  /// Row y's words for writing, stored (blank) if it was not.
+  std::uint64_t* row(int y);
   /// Clears the bits past the last column of row `r`.
   void trim(std::uint64_t* r) const;
 
   int width_ = 0, height_ = 0, words_ = 0;
   double px_per_mm_ = 1;
-  std::vector<std::uint64_t> bits_;
+  std::vector<Row> rows_;             // height_ rows, null until inked
+  std::vector<std::uint64_t> blank_;  // words_ zeros
 };
 
 /// Rows of the page drawn at a time by rasterize_ink(): a strip of 256 rows of ARGB pixels
 /// (2.9 MB on ANSI C at 5 px/mm) instead of the whole page (24 MB).
-inline constexpr int kInkBandRows = 256;
+inline constexpr int kInkBandRows = 64;
 
 /// Draws the items of `layers` marked `obstacle` (dashes drawn solid) on a white page at
 /// `px_per_mm` cells a mm, ceil(page mm x px_per_mm) cells a side, and inks each cell whose

@@ -44,12 +44,12 @@ std::optional<LineFrame> line_frame(const Block& b, const Vec2& from, const Vec2
 /// Candidates along a line from `from` to `to` (paper mm; the label's text runs along it), on
 /// either side, centred at distances from `from` sorted by closeness to `preferred` (0..1); the
 /// label's near end at least `min_t` mm from `from`.
-void along(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& to,
+bool along(const CandidateSink& out, const Block& b, const Vec2& from, const Vec2& to,
            double preferred, double line_half_width, double min_t) {
   const auto f = line_frame(b, from, to, line_half_width);
-  if (!f) return;
+  if (!f) return true;
   const double lo = 0.5 * f->w + std::max(min_t, 0.5), hi = f->len - 0.5 * f->w - 0.5;
-  if (hi < lo) return;
+  if (hi < lo) return true;
   // A position every 1 mm; a line longer than kMaxAlongPositions mm (more than any page: the A0
   // diagonal is 1456 mm) gets that many, spread evenly over it. A dimension of 1e12 mm on paper
   // ran for ever (fuzzing: fuzz/regressions/render/dimension-timeout).
@@ -65,47 +65,48 @@ void along(std::vector<Candidate>& out, const Block& b, const Vec2& from, const 
                    [&](double x, double y) { return std::abs(x - t0) < std::abs(y - t0); });
   for (double t : ts)
     for (double side : {f->above, f->below})
-      out.push_back({f->pose(from + t * f->u, side), {}, false});
+      if (!out(Candidate{f->pose(from + t * f->u, side), {}, false})) return false;
+  return true;
 }
 
 /// Candidates beyond the end `tip` of a line coming from `from`: the text on an extension line,
 /// its near end `min_mm` to `max_mm` mm beyond the tip.
-void beyond(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& tip,
+bool beyond(const CandidateSink& out, const Block& b, const Vec2& from, const Vec2& tip,
             double line_half_width, double max_mm, double min_mm) {
   const auto f = line_frame(b, from, tip, line_half_width);
-  if (!f) return;
+  if (!f) return true;
   for (double gap = min_mm; gap <= max_mm; gap += 1.0)
-    for (double side : {f->above, f->below}) {
-      Candidate c{f->pose(tip + (gap + 0.5 * f->w) * f->u, side), {}, true};
-      c.leaders.push_back({tip, tip + (gap + f->w + 0.5) * f->u});
-      out.push_back(std::move(c));
-    }
+    for (double side : {f->above, f->below})
+      if (!out(Candidate{f->pose(tip + (gap + 0.5 * f->w) * f->u, side),
+                         Leader(tip, tip + (gap + f->w + 0.5) * f->u), true}))
+        return false;
+  return true;
 }
 
 /// Candidates beyond the end `tip` of a line coming from `from` with a horizontal landing, as CAD
 /// draws a leader: an extension of `gap` mm along the line, then a shelf under the horizontal
 /// text, to the side the line points to. For a long label that does not fit along its leader.
-void landing(std::vector<Candidate>& out, const Block& b, const Vec2& from, const Vec2& tip,
+bool landing(const CandidateSink& out, const Block& b, const Vec2& from, const Vec2& tip,
              double line_half_width, double max_mm) {
   const auto f = line_frame(b, from, tip, line_half_width);
-  if (!f) return;
+  if (!f) return true;
   const double side = f->u.x() >= 0 ? 1.0 : -1.0;
   for (double gap = 2.0; gap <= max_mm; gap += 1.0) {
     const Vec2 elbow = tip + gap * f->u;
     const Vec2 shelf_end = elbow + Vec2(side * (f->w + 1.0), 0);
     // Text above the shelf, starting 0.5 mm from the elbow.
     const double x = side > 0 ? elbow.x() + 0.5 - b.bounds.x0 : elbow.x() - 0.5 - b.bounds.x1;
-    Candidate c{Pose{Vec2(x, elbow.y() + f->clear - b.bounds.y0), 0.0}, {}, true};
-    c.leaders.push_back({tip, elbow, shelf_end});
-    out.push_back(std::move(c));
+    if (!out(Candidate{Pose{Vec2(x, elbow.y() + f->clear - b.bounds.y0), 0.0},
+                       Leader(tip, elbow, shelf_end), true}))
+      return false;
   }
+  return true;
 }
 
 /// Candidates around a point `target` for an unrotated block: its preferred pose first, then the
 /// compass positions at growing distances (with a leader beyond the first ring).
-void around(std::vector<Candidate>& out, const Block& b, const Pose& preferred,
-            const Vec2& target) {
-  out.push_back({preferred, {}, false});
+bool around(const CandidateSink& out, const Block& b, const Pose& preferred, const Vec2& target) {
+  if (!out(Candidate{preferred, {}, false})) return false;
   const double w = b.bounds.x1 - b.bounds.x0, h = b.bounds.y1 - b.bounds.y0;
   const Vec2 mid(0.5 * (b.bounds.x0 + b.bounds.x1), 0.5 * (b.bounds.y0 + b.bounds.y1));
   // Start the compass at the preferred side.
@@ -121,14 +122,12 @@ void around(std::vector<Candidate>& out, const Block& b, const Pose& preferred,
       const double support = std::abs(v.x()) * w / 2 + std::abs(v.y()) * h / 2;
       const Vec2 centre = target + (dist + support) * v;
       Candidate c{Pose{centre - mid, 0}, {}, dist > 2.0};
-      if (c.is_leader) {
-        // From near the target to the box's edge point facing it.
-        const Vec2 edge = centre - (support + 0.3) * v;
-        c.leaders.push_back({target + 0.5 * v, edge});
-      }
-      out.push_back(std::move(c));
+      // From near the target to the box's edge point facing it.
+      if (c.is_leader) c.leader = Leader(target + 0.5 * v, centre - (support + 0.3) * v);
+      if (!out(c)) return false;
     }
   }
+  return true;
 }
 
 }  // namespace offtrack::render::detail

@@ -29,6 +29,8 @@ class Grid {
   static constexpr int kFarCovered = 1 << 16;
 
   void clear() { r_.clear(); }
+  /// A grid of the same cells with none marked.
+  Grid blank() const { return Grid(InkRaster(r_.width(), r_.height(), r_.px_per_mm()), h_); }
 
   /// Marks every cell outside `area` (paper mm): labels stay within the page's margins.
   void block_outside(const PaperRect& area);

@@ -14,6 +14,7 @@ namespace offtrack::render {
 using detail::arrowhead;
 using detail::Block;
 using detail::Candidate;
+using detail::CandidateSink;
 using detail::emit_block;
 using detail::make_block;
 using detail::Pending;
@@ -83,7 +84,9 @@ class Builder {
     }
     Pending p{b, item_->role, layer_, ensure(kDimensionsLayer), {}, std::nullopt, std::nullopt};
     p.target = to_paper(t.target.value_or(t.anchor));
-    around(p.candidates, b, pose, *p.target);
+    p.make = [pose, target = *p.target](const Block& block, const CandidateSink& out) {
+      return around(out, block, pose, target);
+    };
     pending_.push_back(std::move(p));
   }
 
@@ -161,31 +164,43 @@ class Builder {
     // Passes: along the leader, beyond its tip (rotated), beyond it on a landing (level), and on
     // the leader's extension through the centre, out of the disc where radii converge; an inner
     // radius tries the extension through the centre second.
-    const int order[2][4] = {{0, 1, 2, 3}, {0, 3, 1, 2}};
-    for (int pass : order[d.inner ? 1 : 0])
-      for (double ang : pass == 3 ? through : angles) {
-        const Vec2 tip = c + r * geom::unit(ang);
-        const std::size_t first = p.candidates.size();
-        if (pass == 0) {
-          const Vec2 end = tip - (arrow + 0.5) * geom::unit(ang);
-          if (r > arrow + 0.5) along(p.candidates, b, c, end, 2.0 / 3.0, half, inner);
-        } else if (pass == 1) {
-          beyond(p.candidates, b, c, tip, half);
-        } else if (pass == 2) {
-          landing(p.candidates, b, c, tip, half);
-        } else {
-          beyond(p.candidates, b, tip, c, half, inner + 30, inner);
+    const bool inner_first = d.inner;
+    p.make = [=](const Block& block, const CandidateSink& out) {
+      const int order[2][4] = {{0, 1, 2, 3}, {0, 3, 1, 2}};
+      for (int pass : order[inner_first ? 1 : 0])
+        for (double ang : pass == 3 ? through : angles) {
+          const CandidateSink at_angle = [&](const Candidate& made) {
+            Candidate turned = made;
+            turned.angle = ang;
+            return out(turned);
+          };
+          const Vec2 tip = c + r * geom::unit(ang);
+          bool more = true;
+          if (pass == 0) {
+            const Vec2 end = tip - (arrow + 0.5) * geom::unit(ang);
+            if (r > arrow + 0.5) more = along(at_angle, block, c, end, 2.0 / 3.0, half, inner);
+          } else if (pass == 1) {
+            more = beyond(at_angle, block, c, tip, half);
+          } else if (pass == 2) {
+            more = landing(at_angle, block, c, tip, half);
+          } else {
+            more = beyond(at_angle, block, tip, c, half, inner + 30, inner);
+          }
+          if (!more) return false;
         }
-        for (std::size_t i = first; i < p.candidates.size(); ++i) p.candidates[i].angle = ang;
-      }
-    if (p.candidates.empty()) {
+      return true;
+    };
+    // No candidate (a radius too small for any): the leader as it is, the label half-way along.
+    bool any = false;
+    p.make(b, [&](const Candidate&) { return !(any = true); });
+    if (!any) {
       radial_lines(c, r, d.angle, layer_, item_->obstacle);
       p.radial.reset();
-      p.candidates.push_back(
-          {Pose{c + 0.5 * r * geom::unit(d.angle), readable(geom::unit(d.angle))},
-           {},
-           false,
-           d.angle});
+      const Candidate only{Pose{c + 0.5 * r * geom::unit(d.angle), readable(geom::unit(d.angle))},
+                           {},
+                           false,
+                           d.angle};
+      p.make = [only](const Block&, const CandidateSink& out) { return out(only); };
     }
     pending_.push_back(std::move(p));
   }
@@ -244,8 +259,9 @@ class Builder {
     const double clear = kLabelClearanceMm + 0.5 * s_->line_width_mm + 0.1;
     const double cx = 0.5 * (b.bounds.x0 + b.bounds.x1);
     const Vec2 mid = 0.5 * (from + to);
-    p.candidates.push_back(
-        {Pose{mid + (clear - b.bounds.y0) * up - rotate(Vec2(cx, 0), rot), rot}, {}, false});
+    const Candidate only{
+        Pose{mid + (clear - b.bounds.y0) * up - rotate(Vec2(cx, 0), rot), rot}, {}, false};
+    p.make = [only](const Block&, const CandidateSink& out) { return out(only); };
     pending_.push_back(std::move(p));
   }
 
@@ -255,16 +271,21 @@ class Builder {
     std::optional<Pending> pending = dimension_label(text);
     if (!pending) return;
     Pending& p = *pending;
-    const Block& b = p.block;
     const Vec2 d = to - from;
     const double len = d.norm();
     const Vec2 end = len > end_clear ? to - end_clear * d / len : to;
-    // Radii: keep clear of the centre's clutter (the inner quarter).
-    along(p.candidates, b, from, end, preferred, 0.5 * s_->line_width_mm, radial ? 0.25 * len : 0);
-    beyond(p.candidates, b, from, to, 0.5 * s_->line_width_mm, radial ? 40 : 12);
-    if (!radial) beyond(p.candidates, b, to, from, 0.5 * s_->line_width_mm, 12);
-    if (p.candidates.empty())  // too short for anything: centred on the line, as it is
-      p.candidates.push_back({Pose{0.5 * (from + to), readable(d)}, {}, false});
+    const double half = 0.5 * s_->line_width_mm;
+    p.make = [=](const Block& block, const CandidateSink& out) {
+      bool made = false;
+      const CandidateSink counted = [&](const Candidate& c) { return made = true, out(c); };
+      // Radii: keep clear of the centre's clutter (the inner quarter).
+      if (!along(counted, block, from, end, preferred, half, radial ? 0.25 * len : 0) ||
+          !beyond(counted, block, from, to, half, radial ? 40 : 12) ||
+          (!radial && !beyond(counted, block, to, from, half, 12)))
+        return false;
+      // Too short for anything: centred on the line, as it is.
+      return made || out(Candidate{Pose{0.5 * (from + to), readable(d)}, {}, false});
+    };
     pending_.push_back(std::move(p));
   }
 

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -120,8 +121,7 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
   const Grid vehicles(rasterize_ink(vehicle_ink, style, page, placement, kPlacerPxPerMm, faint),
                       page.height_mm());
 
-  Grid placed = protect;  // ink of the labels placed so far (dilated), for leaders' lines
-  placed.clear();
+  Grid placed = protect.blank();  // ink of the labels placed so far (dilated), for leaders' lines
   // The point markers (layout.hpp MarkerReport): no leader crosses one (beyond its start), and
   // no label is drawn on one, nor on a label placed before, while another candidate avoids them.
   Grid markers = placed;
@@ -139,6 +139,11 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
   };
   std::vector<PlacedRadial> radials;  // the turning leaders placed so far
   for (const Pending& p : pending) {
+    // The label's candidates are made each time they are walked (label_candidates.hpp Memory).
+    std::optional<Candidate> first;
+    p.make(p.block, [&](const Candidate& c) { return first = c, false; });
+    if (!first)
+      throw std::logic_error("label placer: a label without a candidate (" + p.role + ")");
     // A turning leader through a label placed before, or nearer than its separation to a leader
     // placed before about the same centre (where radii converge).
     const auto radial_crosses = [&](const Candidate& c) {
@@ -167,32 +172,32 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
     // Nor a vehicle or its wheels (beyond the first kLeaderStartMm, where it leaves its anchor).
     const auto leader_cost = [&](const Candidate& c, int limit) {
       int n = 0;
-      for (const auto& pl : c.leaders)
-        for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
-          const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], 0.1);
-          n += blocked.covered(r, pose, limit - n);
-          if (n >= limit) return n;
-          const auto [wide, wide_pose] = Grid::segment(pl[i], pl[i + 1], kLabelGapMm);
-          if (!placed.clear_under(wide, wide_pose) || !outside.clear_under(wide, wide_pose))
-            return kBlocked;
-          Vec2 a = pl[i];
-          const double len = (pl[i + 1] - a).norm();
-          if (i == 0) {
-            if (len <= kLeaderStartMm) continue;
-            a += kLeaderStartMm / len * (pl[i + 1] - a);
-          }
-          // Blocked; as a last resort, the leader across the fewest cells of vehicle.
-          const auto [thin, thin_pose] = Grid::segment(a, pl[i + 1], 0.1);
-          if (const int v = vehicles.covered(thin, thin_pose); v > 0) return kBlocked + v;
-          if (!markers.clear_under(thin, thin_pose)) return kBlocked;
+      const Leader& pl = c.leader;
+      for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
+        const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], 0.1);
+        n += blocked.covered(r, pose, limit - n);
+        if (n >= limit) return n;
+        const auto [wide, wide_pose] = Grid::segment(pl[i], pl[i + 1], kLabelGapMm);
+        if (!placed.clear_under(wide, wide_pose) || !outside.clear_under(wide, wide_pose))
+          return kBlocked;
+        Vec2 a = pl[i];
+        const double len = (pl[i + 1] - a).norm();
+        if (i == 0) {
+          if (len <= kLeaderStartMm) continue;
+          a += kLeaderStartMm / len * (pl[i + 1] - a);
         }
+        // Blocked; as a last resort, the leader across the fewest cells of vehicle.
+        const auto [thin, thin_pose] = Grid::segment(a, pl[i + 1], 0.1);
+        if (const int v = vehicles.covered(thin, thin_pose); v > 0) return kBlocked + v;
+        if (!markers.clear_under(thin, thin_pose)) return kBlocked;
+      }
       return n;
     };
     // The markers that are not the label's own (a point label's marker is at its target), and
     // near enough to matter (the label's candidates reach at most ~40 mm from its first one).
     std::vector<const MarkerReport*> foreign;
-    if (!p.candidates.empty()) {
-      const Vec2 near = p.candidates.front().pose.at;
+    {
+      const Vec2 near = first->pose.at;
       const double reach = 60 + (p.block.bounds.x1 - p.block.bounds.x0);
       for (const MarkerReport& m : out.markers)
         if (!(p.target && (m.centre - *p.target).norm() < 0.01) && (m.centre - near).norm() < reach)
@@ -210,41 +215,45 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
       }
       return false;
     };
-    const Candidate* chosen = nullptr;
+    std::optional<Candidate> chosen;
     LabelFit fit = LabelFit::clear;
     int covered = 0;
+    std::size_t walked = 0;  // candidates looked at (for OFFTRACK_DEBUG_LABELS)
     // 1. The first free candidate (preference order), leaders allowed only if their own line
     // is mostly clear too.
-    for (const Candidate& c : p.candidates) {
-      if (cost(c, 1) != 0 || on_label_or_marker(c)) continue;
-      if (c.is_leader && leader_cost(c, kLeaderInk + 1) > kLeaderInk) continue;
-      chosen = &c;
+    p.make(p.block, [&](const Candidate& c) {
+      ++walked;
+      if (cost(c, 1) != 0 || on_label_or_marker(c)) return true;
+      if (c.is_leader && leader_cost(c, kLeaderInk + 1) > kLeaderInk) return true;
+      chosen = c;
       fit = c.is_leader ? LabelFit::leader : LabelFit::clear;
-      break;
-    }
+      return false;
+    });
     bool halo = false;
     if (!chosen) {
       // 2. The least-covered candidate whose halo hides no protected ink; else 3. the least
       // covered one, without a halo. A candidate that can beat neither is not counted out.
-      const Candidate* best_halo = nullptr;
-      const Candidate* best = nullptr;
+      std::optional<Candidate> best_halo, best;
       int best_halo_cost = 0, best_cost = 0;
-      for (const Candidate& c : p.candidates) {
+      walked = 0;
+      p.make(p.block, [&](const Candidate& c) {
+        ++walked;
         const int limit = best && best_halo ? std::max(best_cost, best_halo_cost) : INT_MAX;
         // On a label placed before or a marker: only if every candidate is.
         const int on = on_label_or_marker(c) ? kOnLabel : 0;
-        if (on >= limit) continue;
+        if (on >= limit) return true;
         int k = on + cost(c, limit - on);
-        if (k >= limit) continue;
+        if (k >= limit) return true;
         // A leader into a label or out of the drawing area only as a last resort.
         if (const int lc = leader_cost(c, kBlocked); lc >= kBlocked) k += lc;
-        if (!best || k < best_cost) best = &c, best_cost = k;
-        if (best_halo && k >= best_halo_cost) continue;
+        if (!best || k < best_cost) best = c, best_cost = k;
+        if (best_halo && k >= best_halo_cost) return true;
         if (protect.clear_under(p.block.bounds, c.pose) &&
             halo_clear(protect, p.block.bounds, c.pose) &&
             halo_clear(markers, p.block.bounds, c.pose))
-          best_halo = &c, best_halo_cost = k;
-      }
+          best_halo = c, best_halo_cost = k;
+        return true;
+      });
       if (best_halo) {
         chosen = best_halo, halo = true, fit = LabelFit::halo, covered = best_halo_cost;
       } else {
@@ -277,9 +286,9 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
     emit_block(labels, p.block, chosen->pose, p.role);
     to();
     from(p.leader_layer);
-    for (const auto& pl : chosen->leaders) {
+    if (const Leader& pl = chosen->leader; !pl.empty()) {
       out.layers[p.leader_layer].items.push_back(
-          LaidItem{PaperStroke{pl, false, true}, p.role, true});
+          LaidItem{PaperStroke{pl.polyline(), false, true}, p.role, true});
       for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
         const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], kLabelClearanceMm);
         blocked.mark(r, pose);
@@ -302,12 +311,12 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
                                      rect_ring(p.block.bounds, chosen->pose), std::move(line_boxes),
                                      radial_leader, std::move(items), p.target});
     if (std::getenv("OFFTRACK_DEBUG_LABELS"))
-      std::fprintf(stderr, "label '%s': %s, %d cells covered, %zu candidates\n", text.c_str(),
+      std::fprintf(stderr, "label '%s': %s, %d cells covered, %zu candidates tried\n", text.c_str(),
                    fit == LabelFit::clear    ? "clear"
                    : fit == LabelFit::leader ? "leader"
                    : fit == LabelFit::halo   ? "halo"
                                              : "overlapping",
-                   covered, p.candidates.size());
+                   covered, walked);
   }
 }
 

@@ -1,6 +1,6 @@
 // The layout stage's placer (render/layout.hpp): a dimension whose builder fixed its label keeps
-// it there, and a radius label's leader never leaves the drawing area or runs into a label placed
-// before it.
+// it there, a radius label's leader never leaves the drawing area or runs into a label placed
+// before it, and a leader through a radius's own centre marker is not blocked by it.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -86,4 +86,32 @@ TEST_CASE("render.layout.radius_leader_stays_inside_the_drawing_area") {
   CHECK(strokes > 0);
   REQUIRE(laid.labels.size() == 1);
   CHECK(laid.labels[0].fit != LabelFit::overlapping);
+}
+
+TEST_CASE("render.layout.radius_label_leaves_through_its_own_centre_marker") {
+  // An inner radius (R 40 mm on paper) whose tip side is solid ink: the only free places are on
+  // its extension through the centre, where the leader starts at the centre's own marker (a
+  // 0.8 mm circle). The marker does not block its own radius's leader: the label is placed clear
+  // on a leader, beyond the centre, not over ink with a halo.
+  const PageSetup page = a4_landscape();
+  const PaperRect area = page.drawable();
+  Style style = default_style();
+  style.roles.at("envelope_fill").fill = Rgba{0, 0, 0, 255};
+  style.roles.at("envelope_fill").stroke = Rgba{0, 0, 0, 0};
+  const Vec2 c(area.x + 0.5 * area.width, area.y + 0.5 * area.height);
+  Scene scene;
+  Layer& dims = scene.layer("dims", Space::paper);
+  dims.add(Polygon{{{c + Vec2(4, -60), c + Vec2(90, -60), c + Vec2(90, 60), c + Vec2(4, 60)}},
+                   FillRule::nonzero},
+           "envelope_fill");
+  dims.add(Circle{c, 0.8}, "radii_dimensions");
+  RadialDimension r{c, 40, 0.0, "R 40 min. inside", 0.3};
+  r.inner = true;
+  dims.add(r, "radii_dimensions");
+  const Layout laid = lay_out(scene, style, page, Placement{});
+  REQUIRE(laid.labels.size() == 1);
+  const LabelReport& label = laid.labels[0];
+  CHECK(label.fit == LabelFit::leader);
+  CHECK(label.covered_px == 0);
+  for (const Vec2& p : label.box) CHECK(p.x() < c.x());  // beyond the centre
 }

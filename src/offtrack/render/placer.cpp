@@ -167,6 +167,14 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
       if (radial_crosses(c)) n += kBlocked;
       return n;
     };
+    // How far from `start` a marker centred there reaches, with its pad and a cell (0 if none).
+    const auto own_marker_reach = [&](const Vec2& start) {
+      double reach = 0;
+      for (const MarkerReport& m : out.markers)
+        if ((m.centre - start).norm() < 0.01)
+          reach = std::max(reach, (m.box[2] - m.centre).norm() + kHardPadMm + 1 / kPlacerPxPerMm);
+      return reach;
+    };
     // A leader may cross some line work (it is a line itself), but never a label placed before
     // or the edge of the drawing area (kBlocked); exact below `limit`, >= limit otherwise.
     // Nor a vehicle or its wheels (beyond the first kLeaderStartMm, where it leaves its anchor).
@@ -189,7 +197,14 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
         // Blocked; as a last resort, the leader across the fewest cells of vehicle.
         const auto [thin, thin_pose] = Grid::segment(a, pl[i + 1], 0.1);
         if (const int v = vehicles.covered(thin, thin_pose); v > 0) return kBlocked + v;
-        if (!markers.clear_under(thin, thin_pose)) return kBlocked;
+        // A leader leaving a marker's centre (a radius label's leader through its own centre)
+        // leaves that marker first: tested beyond it.
+        const double past = i == 0 ? own_marker_reach(pl[0]) : 0.0;
+        if (past >= len) continue;
+        const auto [beyond_own, beyond_pose] =
+            past > kLeaderStartMm ? Grid::segment(pl[0] + past / len * (pl[1] - pl[0]), pl[1], 0.1)
+                                  : std::pair{thin, thin_pose};
+        if (!markers.clear_under(beyond_own, beyond_pose)) return kBlocked;
       }
       return n;
     };

@@ -98,11 +98,11 @@ std::vector<std::string> check_sheet(const render::Figure& fig, const std::strin
 /// A built-in turning head for the vehicle `name` (templates/vehicles) as `design turnaround`
 /// draws it (feet; clearance 0, at most 4 reversals and 200000 nodes, the search's defaults):
 /// measured, and compared with the command's sheet for `args` (the description and notes as the
-/// command words them).
-void turnaround_case(const std::string& vehicle_name, const geom::TurnaroundSite& site,
-                     const compose::TurningHead& head, const std::string& description,
-                     const std::vector<std::string>& notes, const std::vector<std::string>& args,
-                     const std::string& name) {
+/// command words them). Returns the sheet.
+render::Figure turnaround_case(const std::string& vehicle_name, const geom::TurnaroundSite& site,
+                               const compose::TurningHead& head, const std::string& description,
+                               const std::vector<std::string>& notes,
+                               const std::vector<std::string>& args, const std::string& name) {
   const io::VehicleFile vf = vehicle(vehicle_name);
   const geom::Vehicle& v = vf.vehicle;
   geom::TurnaroundProblem pb;
@@ -138,6 +138,7 @@ void turnaround_case(const std::string& vehicle_name, const geom::TurnaroundSite
 #else
   (void)args;
 #endif
+  return fig;
 }
 
 }  // namespace
@@ -183,10 +184,51 @@ TEST_CASE("compose.design_labels.turnaround_hammerhead_fire_pumper") {
       {"--hammerhead", "120,26", "--road-width", "26"}, "turnaround-hammerhead-fire-pumper");
 }
 
+TEST_CASE("compose.design_labels.turnaround_y_su_30") {
+  // design turnaround --vehicle su-30 --y 80,26,45 (the road 20 ft, the command's default): the
+  // legs' dimensions run beside their outer edges, outside the head.
+  const double l = 80 * kFt, w = 26 * kFt, a = geom::rad(45), road = 20 * kFt;
+  const geom::TurnaroundSite site = geom::y_head(vehicle("su-30").vehicle, l, w, a, road);
+  const render::Figure fig = turnaround_case(
+      "su-30", site, {compose::TurningHead::Kind::y, l, w, a, road, site.road_length},
+      "Y with legs 80.0 ft long, 26.0 ft wide, at 45 degrees, on a 20.0 ft road", {},
+      {"--y", "80,26,45"}, "turnaround-y-su-30");
+  // Each leg's dimension: 80 ft between points of its outer edge (the far one a corner of the
+  // head), drawn on the side away from the head.
+  const auto inside = [&](const Vec2& p) {  // even-odd crossing test on the region's ring
+    bool in = false;
+    const auto& ring = site.region;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+      if ((ring[i].y() > p.y()) != (ring[j].y() > p.y()) &&
+          p.x() < ring[j].x() + (p.y() - ring[j].y()) * (ring[i].x() - ring[j].x()) /
+                                    (ring[i].y() - ring[j].y()))
+        in = !in;
+    return in;
+  };
+  int legs = 0;
+  const auto dims =
+      std::find_if(fig.scene.layers.begin(), fig.scene.layers.end(),
+                   [](const render::Layer& ly) { return ly.name == "head dimensions"; });
+  REQUIRE(dims != fig.scene.layers.end());
+  for (const render::Item& it : dims->items) {
+    const auto* d = std::get_if<render::Dimension>(&it.shape);
+    if (!d || d->label != "80.0 ft") continue;
+    ++legs;
+    CHECK((d->b - d->a).norm() == Approx(l).epsilon(1e-12));
+    double corner = 1e300;
+    for (const Vec2& q : site.region) corner = std::min(corner, (q - d->b).norm());
+    CHECK(corner < 1e-6);  // the region is a union on the 1 um grid (0.71 um at most)
+    const Vec2 u = (d->b - d->a).normalized(), left(-u.y(), u.x());
+    const Vec2 mid = 0.5 * (d->a + d->b);
+    const double side = d->offset_mm > 0 ? 1 : -1;
+    CHECK(inside(mid - side * 0.05 * left));   // the edge's inner side is the head
+    CHECK(!inside(mid + side * 0.05 * left));  // the dimension beyond it
+  }
+  CHECK(legs == 2);
+}
+
 // Beyond the gallery, not measured here: the SU-30 in a 96 ft cul-de-sac (its fine lattice runs
-// out of nodes and the coarse retry runs: 9 s of CI for a sheet the gallery does not hold), and
-// the Y (--y 80,26,45), where the placer lays "reversal 2" on "reversal 4" (every candidate of the
-// later label lies on an earlier one in the crowded head): a placer matter, open.
+// out of nodes and the coarse retry runs: 9 s of CI for a sheet the gallery does not hold).
 
 TEST_CASE("compose.design_labels.vehicle_test_eu_annulus_16_5") {
   // vehicle test eu-semitrailer-16-5 --test eu-annulus (metres). The notes column's texts are

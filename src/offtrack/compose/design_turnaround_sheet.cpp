@@ -43,17 +43,19 @@ void add_head_dimensions(render::Layer& dims, const TurningHead& h, Units units)
     dims.add(Dimension{Vec2(w, -0.5 * l), Vec2(w, 0.5 * l), len(l), -10.0}, role);
     dims.add(Dimension{Vec2(0.0, 0.5 * l), Vec2(w, 0.5 * l), len(w), 8.0}, role);
   } else {
-    // Each leg along its centre line from the road's end; the width across the first leg's end.
+    // Each leg's length (along its centre line from the road's end) beside its outer edge, outside
+    // the head, where no swept path runs: measured between the edge's points abreast of the centre
+    // line's ends (the far one the leg's outer end corner); the width across the first leg's end.
     for (int side : {+1, -1}) {
       const double a = side * h.angle;
-      const Vec2 e(std::cos(a), std::sin(a));
-      dims.add(Dimension{Vec2(0.0, 0.0), h.size * e, len(h.size), 0.0}, role);
-      if (side > 0) {
-        const Vec2 n(-e.y(), e.x());
+      const Vec2 e(std::cos(a), std::sin(a)), n(-e.y(), e.x());  // n: left of the leg
+      const Vec2 out =
+          side * 0.5 * h.width * n;  // centre line to the outer edge (away from the other leg)
+      dims.add(Dimension{out, h.size * e + out, len(h.size), side * 8.0}, role);
+      if (side > 0)
         dims.add(Dimension{h.size * e - 0.5 * h.width * n, h.size * e + 0.5 * h.width * n,
                            len(h.width), -8.0},
                  role);
-      }
     }
   }
   // The road's width across its open end, beyond it.

@@ -5,8 +5,9 @@
 // its decision needs: the first free candidate only "any ink under this line?" (label_grid.hpp
 // walks the inked cells of the line's box and stops at the first one inside), a leader only
 // "more than 40 cells?", and the search for the least-covered candidate stops counting a
-// candidate once it cannot beat the best so far. The choices (and the counts reported) are those
-// of counting every cell of every candidate.
+// candidate once it cannot beat the best so far, or does not count it at all when its turning
+// leader alone (kBlocked) cannot. The choices (and the counts reported) are those of counting
+// every cell of every candidate.
 #include "offtrack/render/placer.hpp"
 
 #include <algorithm>
@@ -175,16 +176,25 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
           reach = std::max(reach, (m.box[2] - m.centre).norm() + kHardPadMm + 1 / kPlacerPxPerMm);
       return reach;
     };
-    // A leader may cross some line work (it is a line itself), but never a label placed before
-    // or the edge of the drawing area (kBlocked); exact below `limit`, >= limit otherwise.
-    // Nor a vehicle or its wheels (beyond the first kLeaderStartMm, where it leaves its anchor).
-    const auto leader_cost = [&](const Candidate& c, int limit) {
+    // A leader may cross some line work (it is a line itself): the cells of it under the leader,
+    // exact below `limit`, >= limit otherwise.
+    const auto leader_ink = [&](const Candidate& c, int limit) {
       int n = 0;
       const Leader& pl = c.leader;
-      for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
+      for (std::size_t i = 0; i + 1 < pl.size() && n < limit; ++i) {
         const auto [r, pose] = Grid::segment(pl[i], pl[i + 1], 0.1);
         n += blocked.covered(r, pose, limit - n);
-        if (n >= limit) return n;
+      }
+      return n;
+    };
+    // But never a label placed before or the edge of the drawing area, a vehicle or its wheels
+    // (beyond the first kLeaderStartMm, where it leaves its anchor) or a marker: kBlocked (plus
+    // the vehicle's cells, so that the last resort crosses the fewest), 0 if none. (Its line-work
+    // cells stay far below kBlocked: a 0.2 mm strip has at most 10 cells a mm, and a segment off
+    // the page, counted as kFarCovered, is beyond the drawing area too.)
+    const auto leader_block = [&](const Candidate& c) {
+      const Leader& pl = c.leader;
+      for (std::size_t i = 0; i + 1 < pl.size(); ++i) {
         const auto [wide, wide_pose] = Grid::segment(pl[i], pl[i + 1], kLabelGapMm);
         if (!placed.clear_under(wide, wide_pose) || !outside.clear_under(wide, wide_pose))
           return kBlocked;
@@ -206,7 +216,7 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
                                   : std::pair{thin, thin_pose};
         if (!markers.clear_under(beyond_own, beyond_pose)) return kBlocked;
       }
-      return n;
+      return 0;
     };
     // The markers that are not the label's own (a point label's marker is at its target), and
     // near enough to matter (the label's candidates reach at most ~40 mm from its first one).
@@ -239,7 +249,8 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
     p.make(p.block, [&](const Candidate& c) {
       ++walked;
       if (cost(c, 1) != 0 || on_label_or_marker(c)) return true;
-      if (c.is_leader && leader_cost(c, kLeaderInk + 1) > kLeaderInk) return true;
+      if (c.is_leader && (leader_ink(c, kLeaderInk + 1) > kLeaderInk || leader_block(c) != 0))
+        return true;
       chosen = c;
       fit = c.is_leader ? LabelFit::leader : LabelFit::clear;
       return false;
@@ -257,10 +268,14 @@ void place_labels(const std::vector<Pending>& pending, Layout& out, const Style&
         // On a label placed before or a marker: only if every candidate is.
         const int on = on_label_or_marker(c) ? kOnLabel : 0;
         if (on >= limit) return true;
+        // A leader into a label or out of the drawing area only as a last resort.
+        const int lb = leader_block(c);
+        // A blocked leader or turning leader costs kBlocked whatever its cells: a candidate whose
+        // cheap tests already reach the best so far is not counted (its cost is at least that).
+        if (limit != INT_MAX && on + lb + (radial_crosses(c) ? kBlocked : 0) >= limit) return true;
         int k = on + cost(c, limit - on);
         if (k >= limit) return true;
-        // A leader into a label or out of the drawing area only as a last resort.
-        if (const int lc = leader_cost(c, kBlocked); lc >= kBlocked) k += lc;
+        k += lb;
         if (!best || k < best_cost) best = c, best_cost = k;
         if (best_halo && k >= best_halo_cost) return true;
         if (protect.clear_under(p.block.bounds, c.pose) &&

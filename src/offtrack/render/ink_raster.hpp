@@ -6,8 +6,9 @@
 // bands of rows, so the Cairo surface it needs is a strip of the page, not the page.
 //
 // Memory. A row is stored only once a cell of it is inked (an ANSI C page at 5 px/mm is 2 160
-// rows of 352 bytes, 760 kB a raster): the placer keeps seven rasters, four of them (the labels
-// placed, the markers, the vehicles) mostly blank rows, and dilate() works in place.
+// rows of 352 bytes, 760 kB a raster): the placer keeps seven rasters, four of them mostly blank
+// rows (the vehicles, the markers, the labels placed, and the labels with the markers), and
+// dilate() works in place.
 #pragma once
 
 #include <cstddef>
@@ -98,8 +99,10 @@ class InkRaster {
   std::vector<std::uint64_t> blank_;  // words_ zeros
 };
 
-/// Rows of the page drawn at a time by rasterize_ink(): a strip of 256 rows of ARGB pixels
-/// (2.9 MB on ANSI C at 5 px/mm) instead of the whole page (24 MB).
+/// Rows of the page drawn at a time by rasterize_ink(): a strip of 64 rows of 4-byte pixels
+/// (0.7 MB on ANSI C at 5 px/mm) instead of the whole page (24 MB). Narrower strips cost more
+/// drawing passes; 64 rows was no slower than 256 on the WB-67 sheet (93 against 100-107 ms CPU)
+/// and took 3 MiB less.
 inline constexpr int kInkBandRows = 64;
 
 /// Draws the items of `layers` marked `obstacle` (dashes drawn solid) on a white page at

@@ -6,6 +6,18 @@
 # The CLI tests read the command's JSON with nlohmann-json (Debian nlohmann-json3-dev, tests only)
 # and compare it with the library's results for the same input.
 find_package(nlohmann_json 3 REQUIRED)
+# The python the tests run (Debian's, which has ezdxf, shapely and selenium, before any other),
+# and a PATH with its folder first for the tests that call plain `python3` (the bad table's
+# setups, the suites' helper scripts and their probes for shapely): a `python3` shim earlier on
+# the user's PATH is then not what they run (pyenv's takes 0.5 s a start, 50 bad-table setups).
+find_program(OFFTRACK_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(OFFTRACK_PYTHON3 NAMES python3)
+set(offtrack_test_environment "")
+if(OFFTRACK_PYTHON3)
+  get_filename_component(offtrack_python_dir ${OFFTRACK_PYTHON3} DIRECTORY)
+  set(offtrack_test_environment ENVIRONMENT_MODIFICATION
+                                "PATH=path_list_prepend:${offtrack_python_dir}")
+endif()
 add_library(offtrack_test_common INTERFACE)
 target_link_libraries(offtrack_test_common INTERFACE Catch2::Catch2 Eigen3::Eigen
                                                      nlohmann_json::nlohmann_json offtrack_warnings)
@@ -62,7 +74,8 @@ function(offtrack_add_test_suite area)
   if(suite_RUNS_COMMAND AND TARGET offtrack)
     add_dependencies(test_${area} offtrack)
   endif()
-  catch_discover_tests(test_${area} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(test_${area} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES ${offtrack_test_environment})
 endfunction()
 
 offtrack_add_test_suite(geom
@@ -111,8 +124,6 @@ offtrack_add_test_suite(compose RUNS_COMMAND
 # The server (`offtrack serve`, tests/serve/api_test.py): each case starts the server on a free
 # port in a fresh project folder and checks one endpoint or guard; stdlib Python only.
 if(TARGET offtrack AND OFFTRACK_SERVE)
-  find_program(OFFTRACK_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  find_program(OFFTRACK_PYTHON3 NAMES python3)
   foreach(name files template plan analyze save_then_analyze toml_round_trip template_error render
                static_page bad_json body_cap deep_json path_traversal wrong_host missing_token
                methods concurrent_clients time_limit read_time_limit signals latency)
@@ -126,6 +137,11 @@ endif()
 # The bad-input table (tests/bad/cases.txt): one test bad.NAME per line.
 if(TARGET offtrack)
   include(bad/cases.cmake)
+  get_property(offtrack_tests DIRECTORY PROPERTY TESTS)
+  list(FILTER offtrack_tests INCLUDE REGEX "^bad\\.")
+  if(offtrack_test_environment)
+    set_tests_properties(${offtrack_tests} PROPERTIES ${offtrack_test_environment})
+  endif()
 endif()
 
 # The gallery: every template sheet renders to the committed PNG, byte for byte or within the
@@ -226,8 +242,10 @@ add_test(NAME repo.names.test_cases
 # The label-collision measure (issue 7): for every shipped sheet and the test templates, the label
 # ink within 0.25 mm of other dark ink is at most 1 % (tests/collision/check.sh).
 if(TARGET offtrack)
+  # It reads the PNGs with libpng (Debian libpng-dev, which libcairo2-dev depends on).
+  pkg_check_modules(OFFTRACK_LIBPNG REQUIRED IMPORTED_TARGET libpng)
   add_executable(collision_measure ${CMAKE_CURRENT_SOURCE_DIR}/collision/collision_measure.cpp)
-  target_link_libraries(collision_measure PRIVATE PkgConfig::CAIRO offtrack_warnings)
+  target_link_libraries(collision_measure PRIVATE PkgConfig::OFFTRACK_LIBPNG offtrack_warnings)
   file(GLOB OFFTRACK_COLLISION_TEMPLATES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/templates/aashto/*.toml ${PROJECT_SOURCE_DIR}/templates/sayers/*.toml
        ${PROJECT_SOURCE_DIR}/templates/plan/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/templates/*.toml)

@@ -13,7 +13,13 @@
 //
 // Exact on the pixel grid: each label pixel is tested against every pixel whose centre lies
 // within R of its centre (at 200 dpi, 0.25 mm = 1.97 px: the 3 x 3 block around it).
-#include <cairo.h>
+//
+// The PNGs are read row by row with libpng, with the transforms and the premultiplication of
+// Cairo's own reader (cairo_image_surface_create_from_png, cairo-png.c), so a pixel's colour is
+// what it would be in a Cairo image surface; only the dark/not-dark mask is kept (one byte a
+// pixel instead of Cairo's four, and no copy of the whole image: a 200-dpi ANSI C sheet is
+// 15 Mpx). Interlaced PNGs (which Cairo never writes) are refused.
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,40 +37,79 @@ struct Mask {
   std::vector<unsigned char> dark;
 };
 
+/// Cairo's premultiplication of an 8-bit channel by alpha (cairo-png.c, multiply_alpha): the
+/// rounded c * a / 255.
+int premultiply(int alpha, int colour) {
+  const int t = alpha * colour + 0x80;
+  return (t + (t >> 8)) >> 8;
+}
+
+/// libpng reports errors through longjmp; the message is printed here.
+void png_failed(png_structp png, png_const_charp message) {
+  std::fprintf(stderr, "collision_measure: %s\n", message);
+  png_longjmp(png, 1);
+}
+
 bool load(const char* path, Mask& m) {
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path);
-  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+  std::FILE* file = std::fopen(path, "rb");
+  if (file == nullptr) {
     std::fprintf(stderr, "collision_measure: cannot read PNG '%s'\n", path);
-    cairo_surface_destroy(s);
     return false;
   }
-  cairo_surface_flush(s);
-  m.width = cairo_image_surface_get_width(s);
-  m.height = cairo_image_surface_get_height(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  const cairo_format_t format = cairo_image_surface_get_format(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  m.dark.assign(static_cast<std::size_t>(m.width) * m.height, 0);
-  for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x) {
-      double r = 255, g = 255, b = 255;
-      if (format == CAIRO_FORMAT_ARGB32 || format == CAIRO_FORMAT_RGB24) {
-        std::uint32_t px;
-        std::memcpy(&px, data + y * stride + 4 * x, 4);
-        const double a = format == CAIRO_FORMAT_ARGB32 ? (px >> 24) & 0xff : 255;
-        // Premultiplied colour over white: c + (255 - a).
-        r = ((px >> 16) & 0xff) + (255 - a);
-        g = ((px >> 8) & 0xff) + (255 - a);
-        b = (px & 0xff) + (255 - a);
-      } else if (format == CAIRO_FORMAT_A8) {
-        const double a = data[y * stride + x];
-        r = g = b = 255 - a;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, png_failed, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  std::vector<unsigned char> row;
+  // Volatile: read after the longjmp of a libpng error.
+  volatile bool ok = false;
+  if (info != nullptr && setjmp(png_jmpbuf(png)) == 0) {
+    png_init_io(png, file);
+    png_read_info(png, info);
+    const png_uint_32 width = png_get_image_width(png, info);
+    const png_uint_32 height = png_get_image_height(png, info);
+    const int type = png_get_color_type(png, info);
+    const int depth = png_get_bit_depth(png, info);
+    if (png_get_interlace_type(png, info) != PNG_INTERLACE_NONE)
+      png_error(png, "interlaced PNGs are not read (Cairo writes none)");
+    if (width > 100000 || height > 100000) png_error(png, "image over 100000 px a side");
+    // Cairo's transforms: palette and low-bit grey expanded, tRNS to alpha, 16 bits to 8, grey
+    // to RGB, and an opaque alpha for RGB: every row is then R, G, B, A bytes.
+    if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (depth == 16) png_set_strip_16(png);
+    if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+    png_read_update_info(png, info);
+    if (png_get_rowbytes(png, info) != 4 * static_cast<std::size_t>(width))
+      png_error(png, "unexpected row layout");
+    m.width = static_cast<int>(width);
+    m.height = static_cast<int>(height);
+    m.dark.assign(static_cast<std::size_t>(width) * height, 0);
+    row.resize(4 * static_cast<std::size_t>(width));
+    for (png_uint_32 y = 0; y < height; ++y) {
+      png_read_row(png, row.data(), nullptr);
+      unsigned char* dark = m.dark.data() + static_cast<std::size_t>(y) * width;
+      for (png_uint_32 x = 0; x < width; ++x) {
+        const unsigned char* px = row.data() + 4 * x;
+        const int a = px[3];
+        // Premultiplied as in a Cairo surface (a transparent pixel is 0), then over white:
+        // c + (255 - a).
+        double r = 255, g = 255, b = 255;
+        if (a != 0) {
+          r = (a == 0xff ? px[0] : premultiply(a, px[0])) + (255.0 - a);
+          g = (a == 0xff ? px[1] : premultiply(a, px[1])) + (255.0 - a);
+          b = (a == 0xff ? px[2] : premultiply(a, px[2])) + (255.0 - a);
+        }
+        const double luminance = 0.299 * r + 0.587 * g + 0.114 * b;
+        dark[x] = luminance < 127.5 ? 1 : 0;
       }
-      const double luminance = 0.299 * r + 0.587 * g + 0.114 * b;
-      m.dark[static_cast<std::size_t>(y) * m.width + x] = luminance < 127.5 ? 1 : 0;
     }
-  cairo_surface_destroy(s);
-  return true;
+    ok = true;
+  }
+  if (!ok) std::fprintf(stderr, "collision_measure: cannot read PNG '%s'\n", path);
+  png_destroy_read_struct(png ? &png : nullptr, info ? &info : nullptr, nullptr);
+  std::fclose(file);
+  return ok;
 }
 
 [[noreturn]] void usage(const char* why) {

@@ -63,10 +63,16 @@ endfunction()
 # Release: about a third less compile time than -O2, and no measurable difference in run time
 # (the engine, geom, and the renderer keep -O2). The results are the same to the bit at any -O
 # (no -ffast-math, and ISO C++ mode allows no FP contraction): the gallery tests compare bytes.
+# OFFTRACK_OFF_HOT_PATH_OPTIONS are added after the build type's flags: tools/sanitize.sh gives
+# -O0, which instruments the same code with the same checks (none optimised away) in 55 % of
+# the compile time of -O1 (the io unit under ASan and UBSan: 22 CPU-s instead of 40).
 #
 #   offtrack_off_hot_path(<target>)
+set(OFFTRACK_OFF_HOT_PATH_OPTIONS "" CACHE STRING
+    "Compile options added to the code off the hot path (io, compose, serve, the command)")
 function(offtrack_off_hot_path target)
-  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>
+                                           ${OFFTRACK_OFF_HOT_PATH_OPTIONS})
 endfunction()
 
 # The public headers of src/offtrack/<area> (and its rooms) under include/offtrack/<area>; the

@@ -17,6 +17,13 @@
 # files, so `-g1` keeps their names). `OFFTRACK_SANITIZE_UNITY=OFF sh tools/sanitize.sh` builds
 # file by file instead (the other build mode). The test suites' own code (cases, oracles) is not
 # instrumented (-DOFFTRACK_TESTS_WITHOUT_UBSAN=ON, tests/CMakeLists.txt): the code under test is.
+# The code off the hot path (io, compose, the command: cmake/OfftrackSources.cmake) is compiled at
+# -O0 (-DOFFTRACK_OFF_HOT_PATH_OPTIONS): the same checks, none optimised away, in about half the
+# compile time of -O1; the engine and the renderer keep -O1. The executables are linked without
+# PIE (-no-pie): the instrumented command carries 690 000 relative relocations (the sanitizers'
+# records of its globals and checks) that the loader applied at every start, 1 in 5 of the
+# start-up time of a run that only reads its input (the bad table runs it 221 times, and every
+# test case of a suite is a process of its own).
 set -eu
 cd "$(dirname "$0")/.."
 dir=build-sanitize
@@ -47,9 +54,9 @@ esac
 # shellcheck disable=SC2086
 cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DOFFTRACK_BUILD_BENCH=OFF \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -no-pie" -DOFFTRACK_BUILD_BENCH=OFF \
   -DOFFTRACK_UNITY_BUILD="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_TESTS_WITHOUT_UBSAN=ON \
-  -DOFFTRACK_SERVE=$serve >/dev/null
+  -DOFFTRACK_OFF_HOT_PATH_OPTIONS=-O0 -DOFFTRACK_UNITY_TESTS=ON -DOFFTRACK_SERVE=$serve >/dev/null
 # CPU seconds (user + system) of the finished children of this shell, from `times` run in this
 # shell (not a subshell) into FILE.
 cpu() { awk 'NR == 2 { split($1, u, "m"); split($2, s, "m");

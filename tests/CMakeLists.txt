@@ -344,3 +344,13 @@ if(TARGET offtrack AND OFFTRACK_SERVE)
   # a serial test holds a core idle while the others drain.
   set_tests_properties(browser.serve.drag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 endif()
+
+# Scheduling: ctest -j2 starts the tests in the order of their cost (the run times it recorded, or
+# COST where it has none, as in a fresh clone), else in the order they are declared, which put the
+# longest non-suite tests (5-8 s each) last, one core idle while they ran. These start first.
+foreach(test browser.serve.drag collision.figures.every_listed_figure serve.api.concurrent_clients
+             serve.api.latency install.consumer.find_package)
+  if(TEST ${test})
+    set_tests_properties(${test} PROPERTIES COST 10)
+  endif()
+endforeach()

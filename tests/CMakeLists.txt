@@ -66,8 +66,9 @@ target_precompile_headers(offtrack_test_pch PRIVATE
 # generators order a target's objects after the targets it depends on).
 #
 # OFFTRACK_UNITY_TESTS=ON (tools/sanitize.sh) compiles each suite as one unit instead, the unit
-# test_AREA.cpp generated in the build tree (offtrack_unity_test_source): a third of the CPU time
-# of file by file, where the instrumented suites took 40 % of the sanitizer build. Each file keeps
+# test_AREA_N.cpp generated in the build tree (offtrack_unity_test_source, at most 19 files a unit):
+# a third of the CPU time of file by file, where the instrumented suites took 40 % of the
+# sanitizer build. Each file keeps
 # its own helpers and using-declarations there too (each is included inside a namespace of its
 # own, after every header any of them includes), and a failing check still names its file and
 # line (__FILE__ is the included file's path).
@@ -107,9 +108,20 @@ function(offtrack_add_test_suite area)
   offtrack_check_sources(${CMAKE_CURRENT_SOURCE_DIR}/${area} ${suite_SOURCES})
   list(TRANSFORM suite_SOURCES PREPEND ${area}/)
   if(OFFTRACK_UNITY_TESTS)
-    set(unit ${CMAKE_CURRENT_BINARY_DIR}/test_${area}.cpp)
-    offtrack_unity_test_source(${unit} ${suite_SOURCES})
-    add_executable(test_${area} ${unit} $<TARGET_OBJECTS:offtrack_catch_main>)
+    # Units of at most 19 files (the geom suite in two, so that two cores share it at the end of
+    # the build).
+    list(LENGTH suite_SOURCES count)
+    math(EXPR units "(${count} + 18) / 19")
+    math(EXPR size "(${count} + ${units} - 1) / ${units}")
+    set(unit_files "")
+    foreach(u RANGE 1 ${units})
+      math(EXPR first "(${u} - 1) * ${size}")
+      list(SUBLIST suite_SOURCES ${first} ${size} chunk)
+      set(unit ${CMAKE_CURRENT_BINARY_DIR}/test_${area}_${u}.cpp)
+      offtrack_unity_test_source(${unit} ${chunk})
+      list(APPEND unit_files ${unit})
+    endforeach()
+    add_executable(test_${area} ${unit_files} $<TARGET_OBJECTS:offtrack_catch_main>)
     target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${area})
     # GCC 12 reports std::string's operator+ inlined into the one unit as out of bounds
     # (-Warray-bounds, -Wstringop-overflow: false positives in its own <bits/char_traits.h>, GCC
@@ -158,8 +170,11 @@ offtrack_add_test_suite(cli RUNS_COMMAND
           vehicle_library_test.cpp vehicle_test.cpp vehicle_test_test.cpp
   LIBS offtrack::io offtrack::geom fmt::fmt)
 # cli.serve needs the command's `serve` (-DOFFTRACK_SERVE=OFF leaves it out).
-set_source_files_properties(cli/serve_test.cpp ${CMAKE_CURRENT_BINARY_DIR}/test_cli.cpp PROPERTIES
+set_source_files_properties(cli/serve_test.cpp PROPERTIES
                             COMPILE_DEFINITIONS $<$<BOOL:${OFFTRACK_SERVE}>:OFFTRACK_SERVE=1>)
+if(OFFTRACK_UNITY_TESTS)
+  target_compile_definitions(test_cli PRIVATE $<$<BOOL:${OFFTRACK_SERVE}>:OFFTRACK_SERVE=1>)
+endif()
 offtrack_add_test_suite(render
   SOURCES dxf_test.cpp far_arc_test.cpp ink_raster_test.cpp layout_test.cpp math_text_test.cpp output_test.cpp paper_test.cpp plot_contour_test.cpp
           plot_test.cpp scale_test.cpp
@@ -349,7 +364,7 @@ endif()
 # COST where it has none, as in a fresh clone), else in the order they are declared, which put the
 # longest non-suite tests (5-8 s each) last, one core idle while they ran. These start first.
 foreach(test browser.serve.drag collision.figures.every_listed_figure serve.api.concurrent_clients
-             serve.api.latency install.consumer.find_package)
+             serve.api.latency install.consumer.find_package web.live.policy)
   if(TEST ${test})
     set_tests_properties(${test} PROPERTIES COST 10)
   endif()

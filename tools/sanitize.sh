@@ -11,12 +11,15 @@
 #                    `serve`, and those suites only)
 #     CTEST_REGEX    the tests matching it (builds everything), e.g. '^cli\.trace\.'
 # Prints the wall and CPU time of the build and of the tests. Run it with `nice` on a shared
-# machine. The sanitizer build compiles like the README's build (one unity unit a folder for the
-# libraries and the command, tests file by file): half the CPU of file by file, which keeps CI
-# inside its budget; a report still names the source file and line (the unity unit includes the
-# files, so `-g1` keeps their names). `OFFTRACK_SANITIZE_UNITY=OFF sh tools/sanitize.sh` builds
-# file by file instead (the other build mode). The test suites' own code (cases, oracles) is not
-# instrumented (-DOFFTRACK_TESTS_WITHOUT_UBSAN=ON, tests/CMakeLists.txt): the code under test is.
+# machine. The sanitizer build compiles one unity unit a folder for the libraries and the command
+# like the README's build, and each test suite as one unit too (-DOFFTRACK_UNITY_TESTS=ON,
+# tests/CMakeLists.txt: each test file in a namespace of its own): half the CPU of file by file
+# for the libraries, a third for the suites, which keeps CI inside its budget; a report still
+# names the source file and line (the unity unit includes the files, so `-g1` keeps their names,
+# and a failing check prints its file's __FILE__). `OFFTRACK_SANITIZE_UNITY=OFF sh
+# tools/sanitize.sh` builds everything file by file instead (the other build mode). The test
+# suites' own code (cases, oracles) has AddressSanitizer but not UBSan
+# (-DOFFTRACK_TESTS_WITHOUT_UBSAN=ON, tests/CMakeLists.txt): the code under test has both.
 # The code off the hot path (io, compose, the command: cmake/OfftrackSources.cmake) is compiled at
 # -O0 (-DOFFTRACK_OFF_HOT_PATH_OPTIONS): the same checks, none optimised away, in about half the
 # compile time of -O1; the engine and the renderer keep -O1. The executables are linked without
@@ -56,7 +59,8 @@ cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -no-pie" -DOFFTRACK_BUILD_BENCH=OFF \
   -DOFFTRACK_UNITY_BUILD="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_TESTS_WITHOUT_UBSAN=ON \
-  -DOFFTRACK_OFF_HOT_PATH_OPTIONS=-O0 -DOFFTRACK_UNITY_TESTS=ON -DOFFTRACK_SERVE=$serve >/dev/null
+  -DOFFTRACK_UNITY_TESTS="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_OFF_HOT_PATH_OPTIONS=-O0 \
+  -DOFFTRACK_SERVE=$serve >/dev/null
 # CPU seconds (user + system) of the finished children of this shell, from `times` run in this
 # shell (not a subshell) into FILE.
 cpu() { awk 'NR == 2 { split($1, u, "m"); split($2, s, "m");

@@ -362,9 +362,11 @@ endif()
 
 # Scheduling: ctest -j2 starts the tests in the order of their cost (the run times it recorded, or
 # COST where it has none, as in a fresh clone), else in the order they are declared, which put the
-# longest non-suite tests (5-8 s each) last, one core idle while they ran. These start first.
+# longest non-suite tests (5-8 s each) last, one core idle while they ran. These start first (the
+# bad-table case: 8 s under the sanitizers, where it came last).
 foreach(test browser.serve.drag collision.figures.every_listed_figure serve.api.concurrent_clients
-             serve.api.latency install.consumer.find_package web.live.policy)
+             serve.api.latency install.consumer.find_package web.live.policy
+             bad.kerb_clearance_overrun_everywhere)
   if(TEST ${test})
     set_tests_properties(${test} PROPERTIES COST 10)
   endif()

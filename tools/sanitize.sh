@@ -36,6 +36,9 @@ launcher=""
 command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
 generator=""
 command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
+# gold (binutils, beside the default ld) links the instrumented executables in half the time.
+ldflags="-fsanitize=address,undefined -no-pie"
+command -v ld.gold >/dev/null 2>&1 && ldflags="$ldflags -fuse-ld=gold"
 # The fuzz-regression replayers (fuzz/replay.cmake): one a folder of fuzz/regressions/ with files.
 replay_targets() {
   for d in fuzz/regressions/*/; do
@@ -57,7 +60,7 @@ esac
 # shellcheck disable=SC2086
 cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -no-pie" -DOFFTRACK_BUILD_BENCH=OFF \
+  -DCMAKE_EXE_LINKER_FLAGS="$ldflags" -DOFFTRACK_BUILD_BENCH=OFF \
   -DOFFTRACK_UNITY_BUILD="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_TESTS_WITHOUT_UBSAN=ON \
   -DOFFTRACK_UNITY_TESTS="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_OFF_HOT_PATH_OPTIONS=-O0 \
   -DOFFTRACK_SERVE=$serve >/dev/null

@@ -26,7 +26,7 @@
 # PIE (-no-pie): the instrumented command carries 690 000 relative relocations (the sanitizers'
 # records of its globals and checks) that the loader applied at every start, 1 in 5 of the
 # start-up time of a run that only reads its input (the bad table runs it 221 times, and every
-# test case of a suite is a process of its own).
+# test case of a suite is a process of its own). gold links them (CMakeLists.txt): half the time.
 set -eu
 cd "$(dirname "$0")/.."
 dir=build-sanitize
@@ -36,9 +36,6 @@ launcher=""
 command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
 generator=""
 command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
-# gold (binutils, beside the default ld) links the instrumented executables in half the time.
-ldflags="-fsanitize=address,undefined -no-pie"
-command -v ld.gold >/dev/null 2>&1 && ldflags="$ldflags -fuse-ld=gold"
 # The fuzz-regression replayers (fuzz/replay.cmake): one a folder of fuzz/regressions/ with files.
 replay_targets() {
   for d in fuzz/regressions/*/; do
@@ -60,7 +57,7 @@ esac
 # shellcheck disable=SC2086
 cmake -S . -B "$dir" $generator -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
-  -DCMAKE_EXE_LINKER_FLAGS="$ldflags" -DOFFTRACK_BUILD_BENCH=OFF \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -no-pie" -DOFFTRACK_BUILD_BENCH=OFF \
   -DOFFTRACK_UNITY_BUILD="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_TESTS_WITHOUT_UBSAN=ON \
   -DOFFTRACK_UNITY_TESTS="${OFFTRACK_SANITIZE_UNITY:-ON}" -DOFFTRACK_OFF_HOT_PATH_OPTIONS=-O0 \
   -DOFFTRACK_SERVE=$serve >/dev/null

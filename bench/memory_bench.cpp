@@ -60,9 +60,7 @@ std::string cell(const Peak& p) {
   return fmt::format("{:.1f} [{:.1f}-{:.1f}]", p.median, p.min, p.max);
 }
 
-}  // namespace
-
-int main() {
+int run() {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / fmt::format("offtrack-memory-{}", getpid());
   fs::create_directories(out);
@@ -88,4 +86,16 @@ int main() {
   }
   fmt::print("\nlargest sheet: {:.1f} MiB\n", worst);
   fs::remove_all(out);
+  return 0;
+}
+
+}  // namespace
+
+int main() {
+  try {
+    return run();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 1;
+  }
 }

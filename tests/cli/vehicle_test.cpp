@@ -72,24 +72,3 @@ TEST_CASE("cli.vehicle.unknown_name_is_bad_input_with_the_closest_name") {
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("no vehicle 'wb-76'") && Catch::Contains("wb-67"));
 }
-
-TEST_CASE("cli.vehicle.eu_annulus_the_16_5_m_semitrailer_built_from_the_limits_passes") {
-  TempDir tmp;
-  const auto r =
-      run(tmp, {"vehicle", "test", "eu-semitrailer-16-5", "--test", "eu-annulus", "--json"});
-  INFO("stderr: " << r.err);
-  REQUIRE(r.code == 0);
-  const json j = json::parse(r.out);
-  CHECK(j["test"] == "eu-annulus");
-  CHECK(j["pass"] == true);
-  CHECK(j["outer_radius"].get<double>() == Approx(12.5).margin(1e-6));
-  CHECK(j["inner_limit"].get<double>() == 5.3);
-  CHECK(j["inner_margin"].get<double>() > 0);
-  CHECK(j["inner_margin"].get<double>() < 0.5);  // the limits are set so that it just fits
-  CHECK(j["swing_out"].get<double>() > 0);       // from the tangent (cli.vehicle_test.*)
-  CHECK_THAT(j["source"].get<std::string>(), Catch::Contains("96/53/EC"));
-  // Sayers' US semitrailer (40-ft trailer wheelbase) cannot circle inside 12.50 m.
-  const auto us = run(tmp, {"vehicle", "test", "sayers-table1", "--strict"});
-  CHECK(us.code == 1);
-  CHECK_THAT(us.out, Catch::Contains("FAIL"));
-}

@@ -5,27 +5,17 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "offtrack/io/vehicle_file.hpp"
 #include "run.hpp"
 
 using offtrack::test::run;
+using offtrack::test::slurp;
 using offtrack::test::source_file;
 using offtrack::test::TempDir;
 
 using json = nlohmann::json;
-
-namespace {
-std::string bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
 
 TEST_CASE("cli.vehicle_test.eu_annulus_16_5_m_semitrailer_passes_and_swings_out") {
   TempDir tmp;
@@ -34,6 +24,7 @@ TEST_CASE("cli.vehicle_test.eu_annulus_16_5_m_semitrailer_passes_and_swings_out"
   INFO("stderr: " << r.err);
   REQUIRE(r.code == 0);
   const json j = json::parse(r.out);
+  CHECK(j["test"] == "eu-annulus");
   CHECK(j["pass"] == true);
   CHECK(j["outer_radius"].get<double>() == Approx(12.5).margin(1e-6));
   CHECK(j["outer_limit"].get<double>() == 12.5);
@@ -50,6 +41,10 @@ TEST_CASE("cli.vehicle_test.eu_annulus_16_5_m_semitrailer_passes_and_swings_out"
   CHECK(j["guide_error"].get<double>() < 1e-6);
   CHECK(j["path"]["lead_points"].size() > 100);
   CHECK_THAT(j["source"].get<std::string>(), Catch::Contains("96/53/EC"));
+  // Sayers' US semitrailer (40-ft trailer wheelbase) cannot circle inside 12.50 m.
+  const auto us = run(tmp, {"vehicle", "test", "sayers-table1", "--strict"});
+  CHECK(us.code == 1);
+  CHECK_THAT(us.out, Catch::Contains("FAIL"));
 }
 
 TEST_CASE("cli.vehicle_test.bo_kraft_ring_width_and_swing_out_against_32d_stvzo") {
@@ -144,7 +139,7 @@ TEST_CASE("cli.vehicle_test.sheet_is_written_whole") {
   REQUIRE(run(tmp, {"vehicle", "test", "eu-semitrailer-16-5", "--test", "eu-annulus", "--sheet",
                     again.string()})
               .code == 0);
-  CHECK(bytes(svg) == bytes(again));  // same input, same bytes
+  CHECK(slurp(svg) == slurp(again));  // same input, same bytes
 }
 
 TEST_CASE("cli.vehicle_test.bo_kraft_long_rear_overhang_fails_the_swing_out") {

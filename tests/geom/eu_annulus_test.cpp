@@ -13,14 +13,7 @@ using namespace offtrack::test;
 namespace {
 
 Unit rigid(double L, double front, double length, double width) {
-  Unit u;
-  u.name = "rigid";
-  u.wheelbase = L;
-  u.front_overhang = front;
-  u.length = length;
-  u.width = width;
-  u.track = width;
-  return u;
+  return rigid_unit(L, front, length, width, width);
 }
 
 /// Distance from p to the segment ab.

@@ -9,23 +9,14 @@
 #include <cmath>
 #include <functional>
 
+#include "geom/vehicles.hpp"
 #include "offtrack/geom/theory/eu_annulus.hpp"
 #include "offtrack/geom/theory/regulatory.hpp"
 
 using namespace offtrack::geom;
+using offtrack::test::rigid_unit;
 
 namespace {
-
-Unit rigid(double L, double front, double length, double width, double track) {
-  Unit u;
-  u.name = "rigid";
-  u.wheelbase = L;
-  u.front_overhang = front;
-  u.length = length;
-  u.width = width;
-  u.track = track;
-  return u;
-}
 
 /// Unit 1's heading theta(u) when G runs `a0` straight, then round a circle of radius rho (left),
 /// then (after `arc` metres) straight: the tractrix with rod x_G in closed form.
@@ -87,7 +78,7 @@ Vec2 body_point(Vec2 g, double theta, double xg, double yg, double x, double y) 
 }  // namespace
 
 TEST_CASE("geom.regulatory.guided_corner_follows_its_circle") {
-  const Vehicle v{"rigid", "test", {rigid(6.1, 1.2, 9.1, 2.44, 2.44)}};
+  const Vehicle v{"rigid", "test", {rigid_unit(6.1, 1.2, 9.1, 2.44, 2.44)}};
   const Vec2 corner(v.units[0].body_front_x(), -1.22);
   GuideCourse c;
   c.approach = 2;
@@ -115,7 +106,7 @@ TEST_CASE("geom.regulatory.guided_corner_follows_its_circle") {
 
 TEST_CASE("geom.regulatory.annulus_single_unit_against_the_closed_tractrix") {
   // A 9.1 m rigid truck (test data): wheelbase 6.1 m, front overhang 1.2 m, 2.44 m wide.
-  const Unit u = rigid(6.1, 1.2, 9.1, 2.44, 2.44);
+  const Unit u = rigid_unit(6.1, 1.2, 9.1, 2.44, 2.44);
   const Vehicle v{"rigid", "test", {u}};
   const AnnulusRun r = annulus_run(v);
   const double xg = u.body_front_x(), yg = -0.5 * u.width, rho = 12.5, a0 = 2.0;
@@ -167,9 +158,9 @@ TEST_CASE("geom.regulatory.annulus_single_unit_against_the_closed_tractrix") {
 
 TEST_CASE("geom.regulatory.annulus_semitrailer_settles_to_the_steady_annulus") {
   // The 16.5 m semitrailer of the library (templates/vehicles/eu-semitrailer-16-5.toml).
-  Unit tractor = rigid(3.6, 1.4, 5.8, 2.55, 2.55);
+  Unit tractor = rigid_unit(3.6, 1.4, 5.8, 2.55, 2.55);
   tractor.hitch = 0.5;
-  const Unit trailer = rigid(7.7, 1.59, 13.59, 2.55, 2.55);
+  const Unit trailer = rigid_unit(7.7, 1.59, 13.59, 2.55, 2.55);
   const Vehicle v{"EU 16.5 m", "test", {tractor, trailer}};
   const AnnulusRun r = annulus_run(v);
   const AnnulusResult steady = eu_annulus(v);
@@ -190,9 +181,9 @@ TEST_CASE("geom.regulatory.annulus_semitrailer_against_an_independent_integratio
   // (classical Runge-Kutta, 1 mm of the corner's travel): its front point is the fifth wheel
   // K = R1 + lambda e1, dtheta2/du = (n2 . dK/du) / L2, dK/du = t_G + theta1' ((lambda - x_G) n1
   // + y_G e1). Every point sampled each millimetre (a maximum's sampling error ~1e-7 m).
-  Unit tractor = rigid(3.6, 1.4, 5.8, 2.55, 2.55);
+  Unit tractor = rigid_unit(3.6, 1.4, 5.8, 2.55, 2.55);
   tractor.hitch = 0.5;
-  const Unit trailer = rigid(7.7, 1.59, 13.59, 2.55, 2.55);
+  const Unit trailer = rigid_unit(7.7, 1.59, 13.59, 2.55, 2.55);
   const Vehicle v{"EU 16.5 m", "test", {tractor, trailer}};
   const AnnulusRun r = annulus_run(v);
   const double xg = tractor.body_front_x(), yg = -0.5 * tractor.width, rho = 12.5, a0 = 2.0;
@@ -256,7 +247,7 @@ TEST_CASE("geom.regulatory.annulus_semitrailer_against_an_independent_integratio
 }
 
 TEST_CASE("geom.regulatory.low_speed_turn_single_unit_against_the_closed_tractrix") {
-  const Unit u = rigid(6.1, 1.2, 9.1, 2.44, 2.3);
+  const Unit u = rigid_unit(6.1, 1.2, 9.1, 2.44, 2.3);
   const Vehicle v{"rigid", "test", {u}};
   const LowSpeedTurn r = low_speed_turn(v);
   CHECK(r.turn.guide_error < 1e-6);
@@ -305,7 +296,7 @@ TEST_CASE("geom.regulatory.low_speed_turn_single_unit_against_the_closed_tractri
 }
 
 TEST_CASE("geom.regulatory.sae_circles_single_unit_closed_form") {
-  Unit u = rigid(6.1, 1.2, 9.1, 2.44, 2.3);
+  Unit u = rigid_unit(6.1, 1.2, 9.1, 2.44, 2.3);
   const Vehicle none{"rigid", "test", {u}};
   CHECK_THROWS_AS(sae_turning_circle(none), std::invalid_argument);
   const double lock = 40 * pi / 180;

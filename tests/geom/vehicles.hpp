@@ -18,6 +18,18 @@ inline geom::Unit simple_unit(const char* name, double L, double hitch = 0.0) {
   return u;
 }
 
+/// A rigid unit named "rigid": wheelbase L, front overhang, body length and width, track (m).
+inline geom::Unit rigid_unit(double L, double front, double length, double width, double track) {
+  geom::Unit u;
+  u.name = "rigid";
+  u.wheelbase = L;
+  u.front_overhang = front;
+  u.length = length;
+  u.width = width;
+  u.track = track;
+  return u;
+}
+
 inline geom::Vehicle single(double L) {
   return {"single", "test", {simple_unit("unit", L)}};
 }
